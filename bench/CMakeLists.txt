@@ -1,0 +1,3 @@
+# Benchmarks: print figures, assert nothing.
+add_executable(deltasph-bench deltasph_bench.cpp)
+target_link_libraries(deltasph-bench PRIVATE deltasph_core)

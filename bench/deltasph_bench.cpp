@@ -1,0 +1,89 @@
+// deltasph-bench: times the fluid right-hand side on a perturbed periodic lattice
+// and prints one JSON line per thread count. It asserts nothing.
+#include "initial_conditions.hpp"
+#include "parallel.hpp"
+#include "simulation.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+using namespace dsph;
+
+namespace {
+
+void usage() {
+  std::fputs("usage: deltasph-bench [--particles N] [--threads T] [--repeat R]\n"
+             "  times the delta-SPH right-hand side (both passes over the neighbours and\n"
+             "  the ledger powers) on a perturbed periodic lattice of about N particles;\n"
+             "  without --threads it runs with 1 and with 2 threads.\n",
+             stderr);
+}
+
+void bench(long particles, int threads, int repeat) {
+  set_thread_count(threads);
+  const long side = std::max(16L, std::lround(std::sqrt(static_cast<double>(particles))));
+  Case c;
+  c.domain = Domain{{0.0, 0.0}, {1.0, 1.0}, {true, true}};
+  c.resolution.dx = 1.0 / side;
+  c.fluid.nu = 0.01;
+  c.fluid.c0 = 10.0;
+  c.initial.flow = InitialFlow::taylor_green;
+  FluidParticles p = fill_tank(c);
+  perturb_positions(p, 0.1, c.resolution.dx, 1);
+  Simulation sim(c, std::move(p));
+  std::vector<double> dydt;
+  sim.derivative(dydt); // warm up: first-touch allocation
+  const auto start = std::chrono::steady_clock::now();
+  for (int k = 0; k < repeat; ++k)
+    sim.derivative(dydt);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double n = static_cast<double>(sim.fluid_count());
+  const double pairs = static_cast<double>(sim.pair_count());
+  std::printf("{\"particles\": %zu, \"threads\": %d, \"particle_stage_updates_per_s\": %.4g, "
+              "\"pair_interactions_per_s\": %.4g, \"bytes_per_particle\": %.1f, "
+              "\"neighbours_per_particle\": %.1f}\n",
+              sim.fluid_count(), threads, n * repeat / seconds, pairs * repeat / seconds,
+              sim.memory_bytes() / n, pairs / n);
+  std::fflush(stdout);
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  long particles = 100000;
+  int threads = 0;
+  int repeat = 0;
+  for (int k = 1; k < argc; ++k) {
+    const std::string a = argv[k];
+    if ((a == "--particles" || a == "--threads" || a == "--repeat") && k + 1 < argc) {
+      const long v = std::atol(argv[++k]);
+      if (v < 1) {
+        usage();
+        return 1;
+      }
+      if (a == "--particles")
+        particles = v;
+      else if (a == "--threads")
+        threads = static_cast<int>(v);
+      else
+        repeat = static_cast<int>(v);
+    } else {
+      usage();
+      return a == "--help" || a == "-h" ? 0 : 1;
+    }
+  }
+  if (repeat == 0)
+    repeat = static_cast<int>(std::max(3L, 2000000L / particles));
+  if (threads > 0)
+    bench(particles, threads, repeat);
+  else
+    for (int t : {1, 2})
+      bench(particles, t, repeat);
+  return 0;
+}

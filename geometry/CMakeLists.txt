@@ -1,0 +1,1 @@
+# geometry library: filled by its issue.

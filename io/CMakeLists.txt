@@ -1,0 +1,19 @@
+# Input and output around the core: case files (toml++), CSV tables, summary.json.
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+set(DEFAULT_CASE_FILE ${PROJECT_SOURCE_DIR}/cases/taylor_green.toml)
+file(READ ${DEFAULT_CASE_FILE} DEFAULT_CASE_TEXT)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${DEFAULT_CASE_FILE})
+configure_file(default_case.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_case.hpp @ONLY)
+
+add_library(deltasph_io
+  atomic_file.cpp
+  case_file.cpp
+  case_schema.cpp
+  csv_table.cpp
+  summary.cpp)
+target_include_directories(deltasph_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+                                       PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(deltasph_io PUBLIC deltasph_core
+                                  PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)

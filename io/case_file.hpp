@@ -1,0 +1,32 @@
+// Reading a case file (TOML): every key checked against the schema, --set
+// overrides applied, defaults filled, values checked, and the resolved case kept
+// as TOML text to be written next to the results.
+#pragma once
+
+#include "case.hpp"
+#include "input_error.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace dsph::io {
+
+struct LoadedCase {
+  Case data;
+  std::string source;              // the file name, or "built-in default case"
+  std::filesystem::path directory; // relative paths in the case are relative to it
+  std::string resolved_toml;       // every key, defaults filled, units stated
+};
+
+// overrides are "dotted.key=VALUE" strings, VALUE in TOML syntax (bare words are
+// taken as strings). Throws InputError naming the file, key or override.
+LoadedCase load_case(const std::filesystem::path& path,
+                     const std::vector<std::string>& overrides = {});
+LoadedCase load_case_text(const std::string& text, const std::string& source,
+                          const std::filesystem::path& directory,
+                          const std::vector<std::string>& overrides = {});
+// The built-in default case of `deltasph run` with no CASE.
+LoadedCase load_default_case(const std::vector<std::string>& overrides = {});
+
+} // namespace dsph::io

@@ -1,0 +1,44 @@
+// CSV rows at full double precision (17 significant digits), so the ledger's
+// identities can be checked from the file to round-off.
+#include "csv_table.hpp"
+
+#include "atomic_file.hpp"
+
+#include <cstdio>
+#include <stdexcept>
+
+namespace dsph::io {
+
+CsvTable::CsvTable(std::filesystem::path path, std::vector<std::string> columns,
+                   double flush_interval_s)
+    : path_(std::move(path)), columns_(columns.size()), flush_interval_s_(flush_interval_s),
+      last_flush_(std::chrono::steady_clock::now()) {
+  for (std::size_t k = 0; k < columns.size(); ++k)
+    text_ += (k ? "," : "") + columns[k];
+  text_ += "\n";
+  flush();
+}
+
+void CsvTable::append(const std::vector<double>& values) {
+  if (values.size() != columns_)
+    throw std::logic_error("CSV row has the wrong number of values for " + path_.string());
+  char buffer[32];
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    std::snprintf(buffer, sizeof buffer, "%.17g", values[k]);
+    if (k)
+      text_ += ',';
+    text_ += buffer;
+  }
+  text_ += '\n';
+  ++rows_;
+  const auto now = std::chrono::steady_clock::now();
+  if (std::chrono::duration<double>(now - last_flush_).count() >= flush_interval_s_)
+    flush();
+}
+
+void CsvTable::flush() {
+  write_file_atomically(path_, text_);
+  last_flush_ = std::chrono::steady_clock::now();
+}
+
+} // namespace dsph::io

@@ -1,0 +1,30 @@
+// summary.json through nlohmann::json.
+#include "summary.hpp"
+
+#include "atomic_file.hpp"
+#include "version.hpp"
+
+#include <nlohmann/json.hpp>
+
+namespace dsph::io {
+
+void write_summary(const std::filesystem::path& path, const RunSummary& s) {
+  nlohmann::ordered_json j;
+  j["case"] = s.case_name;
+  j["status"] = s.status;
+  j["particles"] = {{"fluid", s.fluid_particles}, {"ghost", s.ghost_particles}};
+  j["steps"] = s.steps;
+  j["dt_s"] = s.dt;
+  j["end_time_s"] = s.end_time;
+  j["wall_time_s"] = s.wall_time_s;
+  j["particle_stage_updates_per_s"] = s.particle_stage_updates_per_s;
+  j["final_relative_balance_residual"] = s.final_relative_balance_residual;
+  j["max_relative_identity_residual"] = s.max_relative_identity_residual;
+  j["threads"] = s.threads;
+  if (!s.message.empty())
+    j["message"] = s.message;
+  j["version"] = version;
+  write_file_atomically(path, j.dump(2) + "\n");
+}
+
+} // namespace dsph::io

@@ -1,0 +1,1 @@
+# render library: filled by its issue.

@@ -1,0 +1,16 @@
+# The delta-SPH core: no CGAL, VTK or HDF5 here.
+add_library(deltasph_core
+  density_gradient.cpp
+  fluid_fields.cpp
+  fluid_rhs.cpp
+  initial_conditions.cpp
+  ledger.cpp
+  neighbour_grid.cpp
+  parallel.cpp
+  runge_kutta.cpp
+  simulation.cpp
+  time_step.cpp)
+target_include_directories(deltasph_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(deltasph_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
+target_compile_definitions(deltasph_core PUBLIC DELTASPH_VERSION="${PROJECT_VERSION}")
+target_compile_options(deltasph_core PRIVATE $<$<CONFIG:Release>:-O3 -march=x86-64-v2 -ffp-contract=off>)

@@ -1,0 +1,91 @@
+// Hand-written argument parsing: few options, and each error says which one.
+#include "cli.hpp"
+
+#include <stdexcept>
+
+namespace dsph::app {
+
+const char* help_text() {
+  return R"(deltasph - delta-SPH for 2D viscous flows around moving solid bodies, with an
+exact energy ledger.
+
+Usage:
+  deltasph run [CASE.toml] [--out DIR] [--set KEY=VALUE]... [--threads N]
+  deltasph check CASE.toml [--set KEY=VALUE]...
+  deltasph --help | --version
+
+Commands:
+  run     advance the case to time.end; with no CASE, runs the built-in default
+          case (Taylor-Green vortex). Writes into DIR (default out/<case name>):
+          case.toml (resolved, units stated), ledger.csv, summary.json.
+  check   validate the case, print particle counts, the time step and an
+          estimate of the run's cost, and exit.
+
+Options:
+  --out DIR          output folder
+  --set KEY=VALUE    override a case key by its dotted path, VALUE in TOML
+                     syntax, e.g. --set resolution.dx=0.01 --set time.end=0.5
+  --threads N        OpenMP threads (default: all cores); results are bitwise
+                     the same for any N
+  -h, --help         this text
+  --version          the version
+
+Exit status: 0 done, 1 bad input (the message names the file, key or line),
+2 the run diverged (the message gives the time and the first bad particle).
+)";
+}
+
+Options parse_command_line(int argc, char** argv) {
+  Options o;
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty())
+    throw std::invalid_argument("no command given (try deltasph --help)");
+  for (std::size_t k = 0; k < args.size(); ++k) {
+    const std::string& a = args[k];
+    auto value = [&](const std::string& name) -> std::string {
+      if (k + 1 >= args.size())
+        throw std::invalid_argument(name + " needs a value");
+      return args[++k];
+    };
+    if (a == "-h" || a == "--help") {
+      o.command = "help";
+      return o;
+    }
+    if (a == "--version") {
+      o.command = "version";
+      return o;
+    }
+    if (a == "--out") {
+      o.out_dir = value(a);
+    } else if (a == "--set") {
+      o.overrides.push_back(value(a));
+    } else if (a == "--threads") {
+      const std::string v = value(a);
+      try {
+        std::size_t used = 0;
+        o.threads = std::stoi(v, &used);
+        if (used != v.size() || o.threads < 1)
+          throw std::invalid_argument(v);
+      } catch (const std::exception&) {
+        throw std::invalid_argument("--threads needs a positive integer, got '" + v + "'");
+      }
+    } else if (!a.empty() && a[0] == '-') {
+      throw std::invalid_argument("unknown option " + a + " (try deltasph --help)");
+    } else if (o.command.empty()) {
+      if (a != "run" && a != "check")
+        throw std::invalid_argument("unknown command '" + a + "' (known: run, check)");
+      o.command = a;
+    } else if (!o.case_path) {
+      o.case_path = a;
+    } else {
+      throw std::invalid_argument("unexpected argument '" + a + "'");
+    }
+  }
+  if (o.command.empty())
+    throw std::invalid_argument("no command given (try deltasph --help)");
+  if (o.command == "check" && !o.case_path)
+    throw std::invalid_argument("check needs a CASE.toml");
+  return o;
+}
+
+} // namespace dsph::app

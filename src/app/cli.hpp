@@ -1,0 +1,22 @@
+// The command line of `deltasph`: sub-commands, options and the help text.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace dsph::app {
+
+struct Options {
+  std::string command; // "run", "check", "help", "version"
+  std::optional<std::string> case_path;
+  std::optional<std::string> out_dir;
+  std::vector<std::string> overrides;
+  int threads = 0; // 0: all cores
+};
+
+// Throws std::invalid_argument with a message for a bad command line.
+Options parse_command_line(int argc, char** argv);
+const char* help_text();
+
+} // namespace dsph::app

@@ -1,0 +1,40 @@
+// Entry point of the `deltasph` command: dispatches to the sub-commands and maps
+// errors to exit statuses (1 bad input, 2 divergence).
+#include "cli.hpp"
+#include "commands.hpp"
+#include "input_error.hpp"
+#include "version.hpp"
+
+#include <cstdio>
+#include <exception>
+#include <stdexcept>
+
+int main(int argc, char** argv) {
+  using namespace dsph::app;
+  Options options;
+  try {
+    options = parse_command_line(argc, argv);
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "deltasph: %s\n", e.what());
+    return 1;
+  }
+  try {
+    if (options.command == "help") {
+      std::fputs(help_text(), stdout);
+      return 0;
+    }
+    if (options.command == "version") {
+      std::printf("deltasph %s\n", dsph::version);
+      return 0;
+    }
+    if (options.command == "check")
+      return check_command(options);
+    return run_command(options);
+  } catch (const dsph::io::InputError& e) {
+    std::fprintf(stderr, "deltasph: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "deltasph: error: %s\n", e.what());
+    return 1;
+  }
+}

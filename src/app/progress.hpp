@@ -1,0 +1,25 @@
+// Progress of a long run on stderr: simulated time, steps per second and an ETA,
+// refreshed about once a second.
+#pragma once
+
+#include <chrono>
+
+namespace dsph::app {
+
+class Progress {
+public:
+  Progress(long total_steps, double end_time);
+  void update(long step, double t);
+  void finish(long step, double t);
+  double elapsed_s() const;
+
+private:
+  long total_;
+  double end_;
+  std::chrono::steady_clock::time_point start_;
+  std::chrono::steady_clock::time_point last_;
+  bool tty_;
+  void print(long step, double t, bool final);
+};
+
+} // namespace dsph::app

@@ -1,0 +1,57 @@
+// A validated, fully resolved case as plain data: what the core needs to set up
+// and advance a run. Reading and checking case files is io/'s business.
+#pragma once
+
+#include "dimension.hpp"
+#include "domain.hpp"
+
+#include <string>
+
+namespace dsph {
+
+// Initial flow fields on the fluid lattice.
+enum class InitialFlow { rest, taylor_green };
+
+struct Case {
+  std::string name = "case";
+  std::string description;
+
+  struct Fluid {
+    double rho0 = 1.0;         // reference density [kg/m^3]
+    double nu = 0.0;           // kinematic viscosity [m^2/s]
+    double c0 = 10.0;          // numerical speed of sound [m/s]
+    double p_background = 0.0; // [Pa]
+    Vec gravity = Vec::Zero(); // body force per unit mass [m/s^2]
+  } fluid;
+
+  struct Reference {
+    double U = 1.0; // [m/s]
+    double L = 1.0; // [m]
+  } reference;
+
+  Domain domain;
+
+  struct Resolution {
+    double dx = 0.02;       // lattice spacing [m]
+    double h_over_dx = 2.0; // smoothing length over spacing
+  } resolution;
+
+  struct Scheme {
+    double delta = 0.1;
+    double cfl = 1.0; // acoustic Courant number on h / c0
+    bool delta_renormalised = true;
+  } scheme;
+
+  struct Time {
+    double end = 1.0;            // [s]
+    int ledger_every_steps = 10; // ledger sample interval [steps]
+  } time;
+
+  struct Initial {
+    InitialFlow flow = InitialFlow::rest;
+  } initial;
+
+  double h() const { return resolution.h_over_dx * resolution.dx; }
+};
+
+} // namespace dsph

@@ -1,0 +1,44 @@
+// The rectangular tank [lo, hi] with optional periodicity per axis, and the
+// minimum-image displacement between two points in it.
+#pragma once
+
+#include "dimension.hpp"
+
+#include <cmath>
+
+namespace dsph {
+
+struct Domain {
+  PerAxis<double> lo{};
+  PerAxis<double> hi{};
+  PerAxis<bool> periodic{};
+
+  double length(int a) const { return hi[a] - lo[a]; }
+
+  // r_i - r_j along axis a, wrapped to the nearest periodic image. The wrap is
+  // symmetric, so displacement(i, j) == -displacement(j, i) bit for bit.
+  double displacement(int a, double xi, double xj) const {
+    double d = xi - xj;
+    if (periodic[a]) {
+      const double L = length(a);
+      if (d > 0.5 * L)
+        d -= L;
+      else if (d < -0.5 * L)
+        d += L;
+    }
+    return d;
+  }
+
+  // Brings a coordinate back into [lo, hi) along a periodic axis.
+  double wrap(int a, double x) const {
+    if (!periodic[a])
+      return x;
+    const double L = length(a);
+    double w = lo[a] + std::fmod(x - lo[a], L);
+    if (w < lo[a])
+      w += L;
+    return w < hi[a] ? w : lo[a];
+  }
+};
+
+} // namespace dsph

@@ -1,0 +1,33 @@
+// The initial fluid particles: a Cartesian lattice at dx filling the tank, with
+// the case's initial flow (rest, or the Taylor-Green vortex) and m_i = rho_i dx^2.
+#pragma once
+
+#include "case.hpp"
+#include "dimension.hpp"
+
+#include <vector>
+
+namespace dsph {
+
+struct FluidParticles {
+  PerAxis<std::vector<double>> r;
+  PerAxis<std::vector<double>> u;
+  std::vector<double> rho;
+  std::vector<double> mass;
+
+  std::size_t size() const { return rho.size(); }
+  void push_back(const Vec& x, const Vec& v, double density, double m);
+};
+
+// The lattice points of the tank, offset by dx/2 from its sides.
+FluidParticles fill_tank(const Case& c);
+
+// Moves every particle by a uniform random offset of at most amplitude * dx per
+// axis (deterministic for a seed), for tests and benchmarks off the lattice.
+void perturb_positions(FluidParticles& p, double amplitude, double dx, unsigned seed);
+
+// Taylor-Green vortex on the periodic unit square (reference/validation.md), at t.
+Vec taylor_green_velocity(const Vec& x, double U, double L, double nu, double t);
+double taylor_green_pressure(const Vec& x, double rho0, double U, double L, double nu, double t);
+
+} // namespace dsph

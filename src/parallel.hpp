@@ -1,0 +1,42 @@
+// The one place that owns OpenMP parallelism: a parallel loop and a sum whose
+// result does not depend on the number of threads (fixed chunks, summed in order).
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <vector>
+
+namespace dsph {
+
+void set_thread_count(int threads);
+int thread_count();
+
+template <class Body> void parallel_for(std::ptrdiff_t n, Body&& body) {
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < n; ++i)
+    body(i);
+}
+
+// Loop over [0, n) in chunks of fixed size; `body(begin, end, partial)` adds the
+// chunk's contributions to `partial` (N doubles). The chunk partials are then added
+// in chunk order, so the result is bitwise the same for any thread count.
+template <std::size_t N, class Body>
+std::array<double, N> deterministic_sum(std::ptrdiff_t n, Body&& body) {
+  constexpr std::ptrdiff_t chunk = 1024;
+  const std::ptrdiff_t chunks = (n + chunk - 1) / chunk;
+  std::vector<std::array<double, N>> partial(static_cast<std::size_t>(chunks));
+#pragma omp parallel for schedule(dynamic, 4)
+  for (std::ptrdiff_t c = 0; c < chunks; ++c) {
+    std::array<double, N>& p = partial[static_cast<std::size_t>(c)];
+    p.fill(0.0);
+    body(c * chunk, std::min(n, (c + 1) * chunk), p);
+  }
+  std::array<double, N> total{};
+  for (const auto& p : partial)
+    for (std::size_t k = 0; k < N; ++k)
+      total[k] += p[k];
+  return total;
+}
+
+} // namespace dsph

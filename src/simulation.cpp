@@ -1,0 +1,168 @@
+// One step: particles reordered by cell, then four RK4 stages, each of which places
+// the neighbour grid and evaluates the fluid right-hand side and the ledger powers.
+#include "simulation.hpp"
+
+#include "density_gradient.hpp"
+#include "fluid_rhs.hpp"
+#include "parallel.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace dsph {
+
+SchemeParameters make_scheme(const Case& c) {
+  SchemeParameters s;
+  s.kernel = WendlandC2(c.h());
+  s.eos = LinearEquationOfState{c.fluid.c0, c.fluid.rho0, c.fluid.p_background};
+  s.mu = c.fluid.rho0 * c.fluid.nu;
+  s.delta = c.scheme.delta;
+  s.gravity = c.fluid.gravity;
+  s.delta_renormalised = c.scheme.delta_renormalised;
+  return s;
+}
+
+Simulation::Simulation(const Case& c, FluidParticles particles)
+    : case_(c), scheme_(make_scheme(c)), time_step_(choose_time_step(c)), layout_(particles.size()),
+      grid_(c.domain, scheme_.kernel.support()) {
+  const std::size_t n = particles.size();
+  y_.assign(layout_.size(), 0.0);
+  StateView<double> y(layout_, y_.data());
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int a = 0; a < dim; ++a) {
+      y.r[a][i] = particles.r[a][i];
+      y.u[a][i] = particles.u[a][i];
+    }
+    y.rho[i] = particles.rho[i];
+  }
+  mass_ = std::move(particles.mass);
+  fields_.resize(n);
+  scratch_.resize(layout_.size());
+  initial_ = compute_energies(state(), mass_.data(), n, scheme_.eos, scheme_.gravity);
+}
+
+void Simulation::evaluate(double t, const std::vector<double>& y_flat,
+                          std::vector<double>& dydt_flat, int stage) {
+  const std::size_t n = layout_.fluid();
+  const StateView<const double> y(layout_, y_flat.data());
+  const StateView<double> dydt(layout_, dydt_flat.data());
+  fields_.update_position(case_.domain, y.r, n);
+  grid_.build({fields_.position[0].data(), fields_.position[1].data()}, n);
+  fields_.update_pressure_and_volume(scheme_, y.rho, mass_.data(), n);
+  compute_density_gradient(scheme_, grid_, y.rho, n, fields_);
+  const StagePowers powers = compute_fluid_rhs(scheme_, grid_, y, mass_.data(), n, fields_, dydt);
+
+  last_powers_ = powers;
+  ++stages_evaluated_;
+  const double scale = powers.scale();
+  if (scale > 0.0)
+    max_identity_residual_ =
+        std::max(max_identity_residual_, std::abs(powers.identity_residual()) / scale);
+  if (stage == 0 && sample_this_step_)
+    sampled_row_ = make_row(t, y_flat, powers);
+}
+
+LedgerRow Simulation::make_row(double t, const std::vector<double>& y_flat,
+                               const StagePowers& p) const {
+  const StateView<const double> y(layout_, y_flat.data());
+  LedgerRow row;
+  row.t = t;
+  row.energies = compute_energies(y, mass_.data(), layout_.fluid(), scheme_.eos, scheme_.gravity);
+  row.powers = p;
+  row.Q_V = y[Integral::Q_V];
+  row.Q_delta = y[Integral::Q_delta];
+  row.identity_residual = p.identity_residual();
+  row.balance_residual = row.energies.E_M() + row.energies.E_C + row.Q_V + row.Q_delta -
+                         (initial_.E_M() + initial_.E_C);
+  return row;
+}
+
+LedgerRow Simulation::current_row() {
+  sample_this_step_ = true;
+  evaluate(t_, y_, scratch_, 0);
+  sample_this_step_ = false;
+  return sampled_row_;
+}
+
+StagePowers Simulation::derivative(std::vector<double>& dydt) {
+  dydt.resize(y_.size());
+  evaluate(t_, y_, dydt, 0);
+  return last_powers_;
+}
+
+std::size_t Simulation::memory_bytes() const {
+  auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+  std::size_t total = bytes(y_) + bytes(mass_) + bytes(scratch_) + rk_.memory_bytes();
+  total += bytes(fields_.pressure) + bytes(fields_.volume);
+  for (int a = 0; a < dim; ++a)
+    total += bytes(fields_.position[a]) + bytes(fields_.density_gradient[a]);
+  return total + grid_.memory_bytes();
+}
+
+std::size_t Simulation::pair_count() {
+  const std::size_t n = layout_.fluid();
+  const StateView<const double> y(layout_, y_.data());
+  fields_.update_position(case_.domain, y.r, n);
+  const PerAxis<const double*> r{fields_.position[0].data(), fields_.position[1].data()};
+  grid_.build(r, n);
+  std::size_t pairs = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    grid_.for_each_neighbour(Vec(r[0][i], r[1][i]), r,
+                             [&](std::int32_t, const Vec&, double) { ++pairs; });
+  return pairs;
+}
+
+void Simulation::sort_by_cell() {
+  const std::size_t n = layout_.fluid();
+  const StateView<const double> y(layout_, y_.data());
+  fields_.update_position(case_.domain, y.r, n);
+  grid_.build({fields_.position[0].data(), fields_.position[1].data()}, n);
+  const std::vector<std::int32_t>& order = grid_.sorted();
+  const double* src = y_.data();
+  double* dst = scratch_.data();
+  for (int b = 0; b < StateLayout::particle_blocks; ++b) {
+    const std::size_t off = b * n;
+    parallel_for(static_cast<std::ptrdiff_t>(n),
+                 [=, &order](std::ptrdiff_t k) { dst[off + k] = src[off + order[k]]; });
+  }
+  for (std::size_t k = StateLayout::particle_blocks * n; k < y_.size(); ++k)
+    scratch_[k] = y_[k];
+  y_.swap(scratch_);
+  std::vector<double> m(n);
+  for (std::size_t k = 0; k < n; ++k)
+    m[k] = mass_[order[k]];
+  mass_.swap(m);
+}
+
+void Simulation::step(bool sample_ledger) {
+  sort_by_cell();
+  sample_this_step_ = sample_ledger;
+  const double dt = time_step_.dt;
+  rk_.step(t_, dt, y_,
+           [this](double t, const std::vector<double>& y, std::vector<double>& dydt, int s) {
+             evaluate(t, y, dydt, s);
+           });
+  sample_this_step_ = false;
+  ++step_;
+  t_ = step_ * dt; // no drift of the stage times over long runs
+  check_finite();
+}
+
+void Simulation::check_finite() const {
+  const std::size_t n = layout_.fluid();
+  const StateView<const double> y(layout_, y_.data());
+  for (std::size_t i = 0; i < n; ++i) {
+    bool ok = y.rho[i] > 0.0 && std::isfinite(y.rho[i]);
+    for (int a = 0; a < dim; ++a)
+      ok = ok && std::isfinite(y.r[a][i]) && std::isfinite(y.u[a][i]);
+    if (!ok) {
+      std::ostringstream msg;
+      msg << "the run diverged at t = " << t_ << " (step " << step_ << "): fluid particle " << i
+          << " at (" << y.r[0][i] << ", " << y.r[1][i] << ") has rho = " << y.rho[i] << ", u = ("
+          << y.u[0][i] << ", " << y.u[1][i] << ")";
+      throw Divergence(msg.str());
+    }
+  }
+}
+
+} // namespace dsph

@@ -1,0 +1,92 @@
+// The simulation loop of one case: the state, the Runge-Kutta stages and the
+// right-hand side evaluation at each stage, with the ledger sampled on request.
+#pragma once
+
+#include "case.hpp"
+#include "fluid_fields.hpp"
+#include "initial_conditions.hpp"
+#include "ledger.hpp"
+#include "neighbour_grid.hpp"
+#include "runge_kutta.hpp"
+#include "scheme.hpp"
+#include "state.hpp"
+#include "time_step.hpp"
+
+#include <stdexcept>
+#include <vector>
+
+namespace dsph {
+
+// Thrown when a step produces a non-finite value or a non-positive density.
+class Divergence : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
+
+SchemeParameters make_scheme(const Case& c);
+
+class Simulation {
+public:
+  Simulation(const Case& c, FluidParticles particles);
+
+  // Advances one step of dt. With sample_ledger, the row at the step's start time is
+  // kept (from stage 0's powers) and can be read with sampled_row().
+  void step(bool sample_ledger = false);
+  const LedgerRow& sampled_row() const { return sampled_row_; }
+  // The row at the current state; costs one extra right-hand-side evaluation.
+  LedgerRow current_row();
+  // Evaluates the right-hand side at the current state into dydt (same layout as
+  // the state) and returns the stage powers; the state is left unchanged.
+  StagePowers derivative(std::vector<double>& dydt);
+  const StateLayout& layout() const { return layout_; }
+
+  double time() const { return t_; }
+  long step_index() const { return step_; }
+  const TimeStep& time_step() const { return time_step_; }
+  std::size_t fluid_count() const { return layout_.fluid(); }
+  const Case& case_data() const { return case_; }
+  const SchemeParameters& scheme() const { return scheme_; }
+
+  StateView<const double> state() const { return {layout_, y_.data()}; }
+  const std::vector<double>& mass() const { return mass_; }
+  Energies initial_energies() const { return initial_; }
+
+  // Bytes held by the simulation's particle arrays (state, RK4 buffers, fields, grid).
+  std::size_t memory_bytes() const;
+  // Number of (i, j) fluid pairs within the kernel support at the current state.
+  std::size_t pair_count();
+
+  // Largest |identity residual| / scale over every stage evaluated so far.
+  double max_relative_identity_residual() const { return max_identity_residual_; }
+  // Powers of the last evaluated stage, for tests that check every stage.
+  const StagePowers& last_stage_powers() const { return last_powers_; }
+  long stages_evaluated() const { return stages_evaluated_; }
+
+private:
+  Case case_;
+  SchemeParameters scheme_;
+  TimeStep time_step_;
+  StateLayout layout_;
+  std::vector<double> y_;
+  std::vector<double> mass_;
+  std::vector<double> scratch_;
+  FluidFields fields_;
+  NeighbourGrid grid_;
+  RungeKutta4 rk_;
+  Energies initial_;
+  double t_ = 0.0;
+  long step_ = 0;
+
+  bool sample_this_step_ = false;
+  LedgerRow sampled_row_;
+  StagePowers last_powers_;
+  double max_identity_residual_ = 0.0;
+  long stages_evaluated_ = 0;
+
+  void evaluate(double t, const std::vector<double>& y, std::vector<double>& dydt, int stage);
+  LedgerRow make_row(double t, const std::vector<double>& y, const StagePowers& p) const;
+  void sort_by_cell();
+  void check_finite() const;
+};
+
+} // namespace dsph

@@ -1,0 +1,23 @@
+# The command line: exit statuses and messages users and scripts rely on.
+set(app $<TARGET_FILE:deltasph>)
+set(tg ${PROJECT_SOURCE_DIR}/cases/taylor_green.toml)
+set(work ${CMAKE_CURRENT_BINARY_DIR})
+
+add_test(NAME "app: --help prints the usage" COMMAND ${app} --help)
+set_tests_properties("app: --help prints the usage" PROPERTIES PASS_REGULAR_EXPRESSION "Usage:.*deltasph run")
+
+add_test(NAME "app: --version" COMMAND ${app} --version)
+set_tests_properties("app: --version" PROPERTIES PASS_REGULAR_EXPRESSION "deltasph ${PROJECT_VERSION}")
+
+# sh -c runs the command and checks that its exit status is exactly the expected one.
+function(expect_status name status regex)
+  add_test(NAME "app: ${name}"
+           COMMAND sh -c "\"$0\" \"$@\"; s=$?; test $s -eq ${status} || { echo exit status $s; exit 1; }" ${ARGN})
+  set_tests_properties("app: ${name}" PROPERTIES PASS_REGULAR_EXPRESSION "${regex}")
+endfunction()
+
+expect_status("unknown key exits 1 naming it" 1 "--set fluid.nuu: unknown key" ${app} check ${tg} --set fluid.nuu=1)
+expect_status("missing case file exits 1" 1 "nope.toml: cannot open" ${app} check ${work}/nope.toml)
+expect_status("negative dx exits 1" 1 "resolution.dx: must be positive" ${app} run ${tg} --set resolution.dx=-0.1 --out ${work}/neg)
+expect_status("unknown option exits 1" 1 "unknown option --frobnicate" ${app} run --frobnicate)
+expect_status("check prints counts and cost" 0 "10000 fluid.*dt = .*cost" ${app} check ${tg})

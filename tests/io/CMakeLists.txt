@@ -1,0 +1,3 @@
+add_executable(io_tests ../main.cpp test_case_file.cpp)
+target_link_libraries(io_tests PRIVATE deltasph_io Catch2::Catch2)
+catch_discover_tests(io_tests TEST_PREFIX "io: ")

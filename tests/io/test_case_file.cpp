@@ -1,0 +1,100 @@
+// Case files: defaults filled, alternatives resolved, overrides applied, and every
+// kind of bad input refused with a message naming the key.
+#include "case_file.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace dsph;
+using namespace dsph::io;
+
+namespace {
+
+const char* minimal = R"(
+[fluid]
+Re = 100.0
+c0 = 10.0
+[domain]
+box = [[0.0, 0.0], [1.0, 1.0]]
+periodic = [true, true]
+[resolution]
+D_over_dx = 50
+[time]
+end = 0.5
+)";
+
+LoadedCase load(const std::string& text, const std::vector<std::string>& sets = {}) {
+  return load_case_text(text, "test.toml", ".", sets);
+}
+
+void refused(const std::string& text, const std::string& message,
+             const std::vector<std::string>& sets = {}) {
+  INFO(text);
+  CHECK_THROWS_WITH(load(text, sets), Catch::Contains(message));
+}
+
+} // namespace
+
+TEST_CASE("A minimal case gets its defaults and resolves the alternatives") {
+  const LoadedCase c = load(minimal);
+  CHECK(c.data.fluid.nu == Approx(0.01));
+  CHECK(c.data.resolution.dx == Approx(0.02));
+  CHECK(c.data.resolution.h_over_dx == 2.0);
+  CHECK(c.data.scheme.delta == 0.1);
+  CHECK(c.data.time.ledger_every_steps == 10);
+  CHECK(c.data.domain.periodic[0]);
+  // The resolved text is itself a valid case giving the same numbers.
+  const LoadedCase again = load(c.resolved_toml);
+  CHECK(again.data.fluid.nu == c.data.fluid.nu);
+  CHECK(again.data.resolution.dx == c.data.resolution.dx);
+  CHECK(again.resolved_toml.find("[kg/m^3]") != std::string::npos);
+}
+
+TEST_CASE("Overrides (--set) change any key by its dotted path") {
+  const LoadedCase c = load(minimal, {"resolution.D_over_dx=25", "time.end=2", "case.name=abc"});
+  CHECK(c.data.resolution.dx == Approx(0.04));
+  CHECK(c.data.time.end == 2.0);
+  CHECK(c.data.name == "abc");
+  CHECK_THROWS_WITH(load(minimal, {"fluid.nuu=1"}),
+                    Catch::Contains("--set fluid.nuu: unknown key"));
+  CHECK_THROWS_WITH(load(minimal, {"time.end"}), Catch::Contains("KEY=VALUE"));
+  CHECK_THROWS_WITH(load(minimal, {"time.end=-1"}),
+                    Catch::Contains("--set time.end: must be positive"));
+}
+
+TEST_CASE("Bad case files are refused with the key and line") {
+  const std::string base = minimal;
+  refused(base + "[scheme]\nfoo = 1\n", "test.toml:13: key 'scheme.foo': unknown key");
+  refused(base + "[nonsense]\nfoo = 1\n", "unknown section [nonsense]");
+  refused(base + "[scheme]\ndelta = \"big\"\n", "key 'scheme.delta': must be a number");
+  refused(base + "[scheme]\ncfl = 3.0\n", "scheme.cfl': must lie in (0, 2.5]");
+  refused(base + "[case]\nname = 3\n", "key 'case.name': must be a string");
+  refused(base + "[initial]\nflow = \"vortex\"\n", "known: rest, taylor_green");
+  refused("[fluid]\nRe = 1.0\nc0 = 1.0\n[time]\nend = 1.0\n", "key 'domain.box': missing");
+  refused("[fluid]\nc0 = 1.0\n[domain]\nbox = [[0,0],[1,1]]\n[time]\nend = 1.0\n",
+          "give fluid.nu or fluid.Re");
+  refused(base + "[fluid.x]\n", "unknown section [fluid.x]");
+  refused("x = = 1", "test.toml:1");
+  refused(std::string(minimal) + "[time]\n", "test.toml"); // duplicate section
+}
+
+TEST_CASE("Impossible values are refused") {
+  refused(minimal, "must be positive", {"resolution.D_over_dx=-2"});
+  refused(minimal, "--set fluid.c0: must be positive", {"fluid.c0=0"});
+  refused(minimal, "--set time.end: must be positive", {"time.end=0"});
+  refused(minimal, "--set domain.box: upper corner", {"domain.box=[[0,0],[-1,1]]"});
+  refused(minimal, "whole number of dx", {"resolution.D_over_dx=33.3"});
+  refused(minimal, "must be a finite number", {"fluid.rho0=nan"});
+  refused(minimal, "solid tank walls are not available yet", {"domain.periodic=[true,false]"});
+  refused(minimal, "give either fluid.nu or fluid.Re", {"fluid.nu=0.1"});
+}
+
+TEST_CASE("A missing case file is refused with its name") {
+  CHECK_THROWS_WITH(load_case("/nonexistent/case.toml"),
+                    Catch::Contains("/nonexistent/case.toml: cannot open"));
+}
+
+TEST_CASE("The built-in default case loads") {
+  const LoadedCase c = load_default_case();
+  CHECK(c.data.name == "taylor_green");
+  CHECK(c.data.initial.flow == InitialFlow::taylor_green);
+}

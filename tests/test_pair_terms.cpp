@@ -1,0 +1,129 @@
+// Pair terms: exact (anti)symmetry, conservation by the full right-hand side, a
+// uniform state at rest, and exactness of the renormalised gradient for linear fields.
+#include "density_gradient.hpp"
+#include "initial_conditions.hpp"
+#include "kernel.hpp"
+#include "pair_terms.hpp"
+#include "simulation.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <random>
+
+using namespace dsph;
+
+namespace {
+
+Case periodic_box(double dx) {
+  Case c;
+  c.domain = Domain{{0.0, 0.0}, {1.0, 1.0}, {true, true}};
+  c.resolution.dx = dx;
+  c.fluid.nu = 0.01;
+  c.fluid.c0 = 10.0;
+  return c;
+}
+
+// A perturbed periodic lattice with random velocities and densities.
+FluidParticles random_state(const Case& c, unsigned seed) {
+  FluidParticles p = fill_tank(c);
+  perturb_positions(p, 0.2, c.resolution.dx, seed);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> w(-1.0, 1.0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.u[0][i] = w(rng);
+    p.u[1][i] = w(rng);
+    p.rho[i] = c.fluid.rho0 * (1.0 + 0.01 * w(rng));
+  }
+  return p;
+}
+
+} // namespace
+
+TEST_CASE("Each pair term is exactly (anti)symmetric under exchange of i and j") {
+  const WendlandC2 W(0.05);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> w(-1.0, 1.0);
+  for (int k = 0; k < 1000; ++k) {
+    const Vec ri(w(rng) * 0.05, w(rng) * 0.05), rj(w(rng) * 0.05, w(rng) * 0.05);
+    const Vec ui(w(rng), w(rng)), uj(w(rng), w(rng));
+    const Vec gi(w(rng), w(rng)), gj(w(rng), w(rng));
+    const double rho_i = 1 + 0.1 * w(rng), rho_j = 1 + 0.1 * w(rng);
+    const Vec r_ij = ri - rj, r_ji = rj - ri;
+    const double r2 = r_ij.squaredNorm();
+    const Vec grad_ij = W.gradient_factor(std::sqrt(r2)) * r_ij;
+    const Vec grad_ji = W.gradient_factor(std::sqrt(r_ji.squaredNorm())) * r_ji;
+    CHECK(grad_ij == -grad_ji);
+    CHECK(viscous_pi(8.0, uj - ui, r_ji, r2) == viscous_pi(8.0, ui - uj, r_ij, r2));
+    CHECK(delta_psi(rho_i, rho_j, gi, gj, r_ji) == -delta_psi(rho_j, rho_i, gj, gi, r_ij));
+    CHECK(delta_weight(r_ji, grad_ij, r2) == delta_weight(r_ij, grad_ji, r2));
+    CHECK(delta_weight(r_ji, grad_ij, r2) >= 0.0);
+    CHECK(divergence_term(uj - ui, grad_ij) == divergence_term(ui - uj, grad_ji));
+  }
+}
+
+TEST_CASE("The right-hand side conserves momentum to round-off on a periodic box") {
+  const Case c = periodic_box(1.0 / 40);
+  Simulation sim(c, random_state(c, 5));
+  std::vector<double> dydt;
+  sim.derivative(dydt);
+  const StateView<const double> d(sim.layout(), dydt.data());
+  const std::size_t n = sim.fluid_count();
+  Vec momentum_rate = Vec::Zero();
+  double scale = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec f = sim.mass()[i] * Vec(d.u[0][i], d.u[1][i]);
+    momentum_rate += f;
+    scale += f.norm();
+  }
+  CHECK(scale > 0.0);
+  CHECK(momentum_rate.norm() < 1e-13 * scale);
+}
+
+TEST_CASE("A uniform state in uniform motion has a zero right-hand side") {
+  const Case c = periodic_box(1.0 / 32);
+  FluidParticles p = fill_tank(c);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.u[0][i] = 0.3;
+    p.u[1][i] = -0.2;
+  }
+  Simulation sim(c, p);
+  std::vector<double> dydt;
+  const StagePowers powers = sim.derivative(dydt);
+  const StateView<const double> d(sim.layout(), dydt.data());
+  double max_acc = 0.0, max_drho = 0.0;
+  for (std::size_t i = 0; i < sim.fluid_count(); ++i) {
+    max_acc = std::max({max_acc, std::abs(d.u[0][i]), std::abs(d.u[1][i])});
+    max_drho = std::max(max_drho, std::abs(d.rho[i]));
+    CHECK(d.r[0][i] == 0.3);
+  }
+  // Scales: c0^2 rho0 / h = 1600 for accelerations, rho0 U / h = 8 for drho/dt.
+  CHECK(max_acc < 1e-12);
+  CHECK(max_drho < 1e-12);
+  CHECK(std::abs(powers.P_V) < 1e-14);
+}
+
+TEST_CASE("The renormalised gradient of a linear field is exact, boundary particles included") {
+  Case c;
+  c.domain = Domain{{0.0, 0.0}, {0.5, 0.4}, {false, false}};
+  c.resolution.dx = 0.02;
+  FluidParticles p = fill_tank(c);
+  perturb_positions(p, 0.25, c.resolution.dx, 9);
+  const Vec slope(0.7, -1.9);
+  const std::size_t n = p.size();
+  for (std::size_t i = 0; i < n; ++i)
+    p.rho[i] = 1.0 + slope.dot(Vec(p.r[0][i], p.r[1][i]));
+  const SchemeParameters scheme = make_scheme(c);
+  NeighbourGrid grid(c.domain, scheme.kernel.support(), scheme.kernel.support());
+  FluidFields fields;
+  fields.resize(n);
+  fields.update_position(c.domain, {p.r[0].data(), p.r[1].data()}, n);
+  grid.build({fields.position[0].data(), fields.position[1].data()}, n);
+  fields.update_pressure_and_volume(scheme, p.rho.data(), p.mass.data(), n);
+  compute_density_gradient(scheme, grid, p.rho.data(), n, fields);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec g(fields.density_gradient[0][i], fields.density_gradient[1][i]);
+    worst = std::max(worst, (g - slope).norm());
+  }
+  CHECK(worst < 1e-11);
+}

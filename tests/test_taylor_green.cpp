@@ -1,0 +1,73 @@
+// Taylor-Green vortex at Re = 100 (reference/validation.md): the kinetic energy
+// decays as exp(-16 pi^2 nu t), E/E0 = 0.206 at t = 1.
+//
+// Measured (see the foundation issue's note): with h/dx = 2 the Monaghan-Cleary
+// viscous operator on a lattice converges to +3.9 % of the exact Laplacian (a
+// quadrature error that does not vanish at fixed h/dx), and the stretched lattice
+// near the stagnation points goes unstable at t ~ 0.2, which raises the decay over
+// [0, 1] by +86 % at dx = 1/50 and +22 % at 1/100. At h/dx = 3, the value of the
+// shipped case, the decay rate over [0, 1] is +46 % at 1/50 and +2 % at 1/100.
+#include "initial_conditions.hpp"
+#include "simulation.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+
+using namespace dsph;
+
+namespace {
+
+Case taylor_green(int n, double h_over_dx) {
+  Case c;
+  c.domain = Domain{{0.0, 0.0}, {1.0, 1.0}, {true, true}};
+  c.resolution.dx = 1.0 / n;
+  c.resolution.h_over_dx = h_over_dx;
+  c.fluid.nu = 0.01; // Re = 100 with U = L = 1
+  c.fluid.c0 = 10.0;
+  c.time.end = 1.0;
+  c.initial.flow = InitialFlow::taylor_green;
+  return c;
+}
+
+// Least-squares slope of -ln(E_K / E_K0) against t over the whole run.
+double decay_rate(const Case& c) {
+  Simulation sim(c, fill_tank(c));
+  const double E0 = sim.initial_energies().E_K;
+  double st = 0, sy = 0, stt = 0, sty = 0;
+  int samples = 0;
+  auto add = [&](double t, double E) {
+    const double y = -std::log(E / E0);
+    st += t;
+    sy += y;
+    stt += t * t;
+    sty += t * y;
+    ++samples;
+  };
+  add(0.0, E0);
+  while (sim.step_index() < sim.time_step().steps) {
+    const bool sample = sim.step_index() % 10 == 0;
+    sim.step(sample);
+    if (sample && sim.step_index() > 1)
+      add(sim.sampled_row().t, sim.sampled_row().energies.E_K);
+  }
+  add(sim.time(), sim.current_row().energies.E_K);
+  CHECK(sim.max_relative_identity_residual() < 1e-10);
+  return (samples * sty - st * sy) / (samples * stt - st * st);
+}
+
+} // namespace
+
+TEST_CASE("Taylor-Green decay rate: within 5 % of 16 pi^2 nu, and closer as dx halves") {
+  const double analytic = 16.0 * M_PI * M_PI * 0.01;
+  const double fine = decay_rate(taylor_green(100, 3.0)); // the shipped case
+  const double coarse = decay_rate(taylor_green(50, 3.0));
+  const double fine_error = std::abs(fine / analytic - 1.0);
+  const double coarse_error = std::abs(coarse / analytic - 1.0);
+  INFO("decay rate " << fine << " at dx = 1/100, " << coarse << " at 1/50; analytic " << analytic);
+  CHECK(fine_error < 0.05);
+  CHECK(fine_error < coarse_error);
+  WARN("Taylor-Green decay-rate error: " << 100 * coarse_error << " % at dx = 1/50, "
+                                         << 100 * fine_error << " % at dx = 1/100");
+}
