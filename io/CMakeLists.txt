@@ -8,7 +8,6 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${DEFAULT_CASE_FI
 configure_file(default_case.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_case.hpp @ONLY)
 
 add_library(deltasph_io
-  atomic_file.cpp
   case_file.cpp
   case_schema.cpp
   csv_table.cpp

@@ -37,7 +37,7 @@ void CsvTable::append(const std::vector<double>& values) {
 }
 
 void CsvTable::flush() {
-  write_file_atomically(path_, text_);
+  write_file_atomically(path_.string(), text_);
   last_flush_ = std::chrono::steady_clock::now();
 }
 

@@ -24,7 +24,7 @@ void write_summary(const std::filesystem::path& path, const RunSummary& s) {
   if (!s.message.empty())
     j["message"] = s.message;
   j["version"] = version;
-  write_file_atomically(path, j.dump(2) + "\n");
+  write_file_atomically(path.string(), j.dump(2) + "\n");
 }
 
 } // namespace dsph::io

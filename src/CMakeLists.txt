@@ -1,5 +1,6 @@
 # The delta-SPH core: no CGAL, VTK or HDF5 here.
 add_library(deltasph_core
+  atomic_file.cpp
   density_gradient.cpp
   fluid_fields.cpp
   fluid_rhs.cpp

@@ -40,7 +40,7 @@ int run_command(const Options& options) {
     set_thread_count(options.threads);
   const std::filesystem::path out = options.out_dir ? *options.out_dir : "out/" + c.name;
   std::filesystem::create_directories(out);
-  io::write_file_atomically(out / "case.toml", loaded.resolved_toml);
+  write_file_atomically((out / "case.toml").string(), loaded.resolved_toml);
 
   Simulation sim(c, fill_tank(c));
   const TimeStep& ts = sim.time_step();

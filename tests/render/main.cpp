@@ -1,0 +1,3 @@
+// Catch2 entry point of the render tests.
+#define CATCH_CONFIG_MAIN
+#include <catch2/catch.hpp>
