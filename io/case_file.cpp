@@ -270,8 +270,8 @@ Case read_case(const Reader& in) {
   if (!(c.scheme.delta >= 0.0))
     in.fail("scheme.delta", "must not be negative");
   c.scheme.cfl = in.real("scheme.cfl");
-  if (!(c.scheme.cfl > 0.0 && c.scheme.cfl <= 2.5))
-    in.fail("scheme.cfl", "must lie in (0, 2.5]: RK4 is unstable beyond");
+  if (!(c.scheme.cfl > 0.0 && c.scheme.cfl <= 3.0))
+    in.fail("scheme.cfl", "must lie in (0, 3]: the scheme is unstable beyond (measured)");
   c.scheme.delta_renormalised = in.boolean("scheme.delta_renormalised");
 
   c.time.end = in.real("time.end");

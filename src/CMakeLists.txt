@@ -7,6 +7,7 @@ add_library(deltasph_core
   initial_conditions.cpp
   ledger.cpp
   neighbour_grid.cpp
+  neighbour_loop.cpp
   parallel.cpp
   runge_kutta.cpp
   simulation.cpp

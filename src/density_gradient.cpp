@@ -1,7 +1,7 @@
 // One pass over the neighbours for the renormalisation matrix and density gradient.
 #include "density_gradient.hpp"
 
-#include "parallel.hpp"
+#include "neighbour_loop.hpp"
 
 #include <Eigen/LU>
 #include <cmath>
@@ -16,24 +16,36 @@ Vec renormalise(const Mat& moment, const Vec& raw) {
 }
 
 void compute_density_gradient(const SchemeParameters& scheme, const NeighbourGrid& grid,
-                              const double* rho, std::size_t n, FluidFields& fields) {
+                              const double* rho, std::size_t, FluidFields& fields) {
   const WendlandC2 kernel = scheme.kernel;
   const PerAxis<const double*> r{fields.position[0].data(), fields.position[1].data()};
   const double* V = fields.volume.data();
-  PerAxis<double*> grad{fields.density_gradient[0].data(), fields.density_gradient[1].data()};
-  parallel_for(static_cast<std::ptrdiff_t>(n), [&](std::ptrdiff_t i) {
-    const Vec xi(r[0][i], r[1][i]);
-    Mat moment = Mat::Zero();
-    Vec raw = Vec::Zero();
-    grid.for_each_neighbour(xi, r, [&](std::int32_t j, const Vec& r_ij, double r2) {
-      const Vec gradW = kernel.gradient_factor(std::sqrt(r2)) * r_ij;
-      moment.noalias() -= gradW * r_ij.transpose() * V[j]; // grad W (x) r_ji
-      raw += (rho[j] - rho[i]) * V[j] * gradW;
-    });
-    const Vec g = renormalise(moment, raw);
-    for (int a = 0; a < dim; ++a)
-      grad[a][i] = g[a];
-  });
+  double* grad_x = fields.density_gradient[0].data();
+  double* grad_y = fields.density_gradient[1].data();
+  for_each_particle<0>(grid, r,
+                       [&](std::int32_t i, const NeighbourList& nb, std::array<double, 0>&) {
+                         // moment = sum grad_i W (x) r_ji V_j, raw = sum (rho_j - rho_i) grad W V_j
+                         double mxx = 0, mxy = 0, myx = 0, myy = 0, gx = 0, gy = 0;
+                         const double rho_i = rho[i];
+                         for (std::size_t k = 0; k < nb.size; ++k) {
+                           const std::int32_t s = nb.slot[k];
+                           const std::int32_t j = nb.j[s];
+                           const double FV = kernel.gradient_factor(std::sqrt(nb.r2[s])) * V[j];
+                           const double wx = FV * nb.dx[s], wy = FV * nb.dy[s];
+                           mxx -= wx * nb.dx[s];
+                           mxy -= wx * nb.dy[s];
+                           myx -= wy * nb.dx[s];
+                           myy -= wy * nb.dy[s];
+                           const double drho = rho[j] - rho_i;
+                           gx += drho * wx;
+                           gy += drho * wy;
+                         }
+                         Mat moment;
+                         moment << mxx, mxy, myx, myy;
+                         const Vec g = renormalise(moment, Vec(gx, gy));
+                         grad_x[i] = g[0];
+                         grad_y[i] = g[1];
+                       });
 }
 
 } // namespace dsph

@@ -12,19 +12,20 @@ NeighbourGrid::NeighbourGrid(const Domain& domain, double support, double pad)
     : domain_(domain), support_(support), support2_(support * support) {
   for (int a = 0; a < dim; ++a) {
     if (domain.periodic[a]) {
-      const int n = static_cast<int>(std::floor(domain.length(a) / support));
-      if (n < 3)
+      if (domain.length(a) < 3.0 * support)
         throw std::invalid_argument("periodic axis " + std::to_string(a) +
                                     " is shorter than three kernel supports");
+      const int n = static_cast<int>(std::floor(domain.length(a) * block_radius / support));
       ncell_[a] = n;
       origin_[a] = domain.lo[a];
       inv_cell_[a] = n / domain.length(a);
     } else {
       const double lo = domain.lo[a] - pad;
       const double span = domain.length(a) + 2.0 * pad;
-      ncell_[a] = std::max(1, static_cast<int>(std::ceil(span / support)));
+      const double cell = support / block_radius;
+      ncell_[a] = std::max(1, static_cast<int>(std::ceil(span / cell)));
       origin_[a] = lo;
-      inv_cell_[a] = 1.0 / support;
+      inv_cell_[a] = 1.0 / cell;
     }
   }
   std::size_t cells = 1;

@@ -1,4 +1,4 @@
-// A cell-linked grid over one set of points, with cells no smaller than the
+// A cell-linked grid over one set of points, with cells of at least half the
 // kernel support, for finding every point within the support of a query point.
 #pragma once
 
@@ -6,14 +6,20 @@
 #include "domain.hpp"
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace dsph {
 
 class NeighbourGrid {
 public:
+  // Cells span at least support / block_radius, so the neighbours of a point lie in
+  // the (2 block_radius + 1)^2 cells around its own: 25 cells of side h hold about
+  // 100 candidates for 50 neighbours at h/dx = 2, against 144 for 9 cells of side 2h.
+  static constexpr int block_radius = 2;
+
   // Cell layout for the given domain and support radius. Along periodic axes the
-  // cells tile the period exactly (at least 3 of them); along open axes they cover
+  // cells tile the period exactly (at least 3 supports); along open axes they cover
   // [lo - pad, hi + pad] so that ghost points outside the tank are found too.
   NeighbourGrid(const Domain& domain, double support, double pad = 0.0);
 
@@ -21,12 +27,21 @@ public:
   void build(const PerAxis<const double*>& r, std::size_t n);
 
   std::size_t cell_count() const { return cell_start_.size() - 1; }
+  // Positions in sorted() of the points of cell c: [first, last).
+  std::pair<std::int32_t, std::int32_t> cell_range(int c) const {
+    return {cell_start_[c], cell_start_[c + 1]};
+  }
+  // Calls f(c, shift_x, shift_y) for each cell of the 3x3 block around `cell` that
+  // exists, with the shift that brings its points next to `cell` across a periodic side
+  // (r_i - r_j = (x_i - x_j) - shift).
+  template <class F> void for_each_block_cell(int cell, F&& f) const;
   std::int32_t cell_of(const Vec& x) const;
   // Point indices sorted by cell: the permutation that orders points by cell.
   const std::vector<std::int32_t>& sorted() const { return sorted_; }
 
   // Calls f(j, d, r2) for every point j with 0 < |d|^2 < support^2, where
-  // d = x - r_j is the minimum-image displacement. The order is fixed by the grid.
+  // d = x - r_j across periodic sides as in for_each_block_cell. x must lie in the
+  // grid's domain (wrapped). The order is fixed by the grid.
   template <class F>
   void for_each_neighbour(const Vec& x, const PerAxis<const double*>& r, F&& f) const;
 
@@ -55,35 +70,44 @@ private:
 
 static_assert(dim == 2, "NeighbourGrid::for_each_neighbour is written for 2D");
 
-template <class F>
-void NeighbourGrid::for_each_neighbour(const Vec& x, const PerAxis<const double*>& r, F&& f) const {
-  const int cx = axis_cell(0, x[0]);
-  const int cy = axis_cell(1, x[1]);
-  for (int oy = -1; oy <= 1; ++oy) {
+template <class F> void NeighbourGrid::for_each_block_cell(int cell, F&& f) const {
+  const int cx = cell % ncell_[0];
+  const int cy = cell / ncell_[0];
+  for (int oy = -block_radius; oy <= block_radius; ++oy) {
     int ny = cy + oy;
-    if (domain_.periodic[1])
-      ny = (ny + ncell_[1]) % ncell_[1];
-    else if (ny < 0 || ny >= ncell_[1])
-      continue;
-    for (int ox = -1; ox <= 1; ++ox) {
-      int nx = cx + ox;
-      if (domain_.periodic[0])
-        nx = (nx + ncell_[0]) % ncell_[0];
-      else if (nx < 0 || nx >= ncell_[0])
+    double sy = 0.0;
+    if (ny < 0 || ny >= ncell_[1]) {
+      if (!domain_.periodic[1])
         continue;
-      const int c = ny * ncell_[0] + nx;
-      const std::int32_t end = cell_start_[c + 1];
-      for (std::int32_t k = cell_start_[c]; k < end; ++k) {
-        const std::int32_t j = sorted_[k];
-        Vec d;
-        d[0] = domain_.displacement(0, x[0], r[0][j]);
-        d[1] = domain_.displacement(1, x[1], r[1][j]);
-        const double r2 = d.squaredNorm();
-        if (r2 < support2_ && r2 > 0.0)
-          f(j, d, r2);
+      sy = ny < 0 ? -domain_.length(1) : domain_.length(1);
+      ny = (ny + ncell_[1]) % ncell_[1];
+    }
+    for (int ox = -block_radius; ox <= block_radius; ++ox) {
+      int nx = cx + ox;
+      double sx = 0.0;
+      if (nx < 0 || nx >= ncell_[0]) {
+        if (!domain_.periodic[0])
+          continue;
+        sx = nx < 0 ? -domain_.length(0) : domain_.length(0);
+        nx = (nx + ncell_[0]) % ncell_[0];
       }
+      f(ny * ncell_[0] + nx, sx, sy);
     }
   }
+}
+
+template <class F>
+void NeighbourGrid::for_each_neighbour(const Vec& x, const PerAxis<const double*>& r, F&& f) const {
+  for_each_block_cell(cell_of(x), [&](int c, double sx, double sy) {
+    const std::int32_t end = cell_start_[c + 1];
+    for (std::int32_t k = cell_start_[c]; k < end; ++k) {
+      const std::int32_t j = sorted_[k];
+      const Vec d((x[0] - r[0][j]) - sx, (x[1] - r[1][j]) - sy);
+      const double r2 = d.squaredNorm();
+      if (r2 < support2_ && r2 > 0.0)
+        f(j, d, r2);
+    }
+  });
 }
 
 } // namespace dsph

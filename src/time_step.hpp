@@ -17,10 +17,10 @@ struct TimeStep {
   std::string limited_by;
 };
 
-// Classical RK4 is stable on the imaginary axis up to |lambda dt| = 2 sqrt(2); the
-// delta-SPH acoustic operator has |lambda| of about c0 / h at h/dx = 2, so the
-// default cfl = 1 keeps a margin of about 2.8 (measured on Taylor-Green: stable
-// up to cfl = 2.5, see tests/test_taylor_green.cpp).
+// Classical RK4 is stable on the imaginary axis up to |lambda dt| = 2 sqrt(2). On the
+// Taylor-Green vortex at h/dx = 2 (delta = 0.1) the scheme was measured stable up to
+// cfl = 3.0 and diverging at 3.5, so the fastest acoustic mode has |lambda| of about
+// 0.9 (c0 + U) / h; the default cfl = 1 keeps a factor of 3 from that limit.
 TimeStep choose_time_step(const Case& c);
 
 } // namespace dsph

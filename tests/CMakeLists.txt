@@ -11,10 +11,12 @@ add_executable(core_tests
 target_link_libraries(core_tests PRIVATE deltasph_core Catch2::Catch2)
 catch_discover_tests(core_tests TEST_PREFIX "core: ")
 
-# Physics verification against analytic solutions: slower, Release only.
-add_executable(physics_tests main.cpp test_taylor_green.cpp)
-target_link_libraries(physics_tests PRIVATE deltasph_core Catch2::Catch2)
-catch_discover_tests(physics_tests TEST_PREFIX "physics: " PROPERTIES TIMEOUT 1200)
+# Physics verification against analytic solutions: slower, not built under the sanitizers.
+if(NOT DELTASPH_SANITIZE)
+  add_executable(physics_tests main.cpp test_taylor_green.cpp)
+  target_link_libraries(physics_tests PRIVATE deltasph_core Catch2::Catch2)
+  catch_discover_tests(physics_tests TEST_PREFIX "physics: " PROPERTIES TIMEOUT 1200)
+endif()
 
 if(NOT DELTASPH_CORE_ONLY)
   foreach(sub io geometry render app)

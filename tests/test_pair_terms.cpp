@@ -53,10 +53,15 @@ TEST_CASE("Each pair term is exactly (anti)symmetric under exchange of i and j")
     const Vec grad_ij = W.gradient_factor(std::sqrt(r2)) * r_ij;
     const Vec grad_ji = W.gradient_factor(std::sqrt(r_ji.squaredNorm())) * r_ji;
     CHECK(grad_ij == -grad_ji);
-    CHECK(viscous_pi(8.0, uj - ui, r_ji, r2) == viscous_pi(8.0, ui - uj, r_ij, r2));
-    CHECK(delta_psi(rho_i, rho_j, gi, gj, r_ji) == -delta_psi(rho_j, rho_i, gj, gi, r_ij));
-    CHECK(delta_weight(r_ji, grad_ij, r2) == delta_weight(r_ij, grad_ji, r2));
-    CHECK(delta_weight(r_ji, grad_ij, r2) >= 0.0);
+    CHECK(viscous_pi(8.0, uj - ui, r_ij, r2) == viscous_pi(8.0, ui - uj, r_ji, r2));
+    // pi_ij as printed in eq. (2), with r_ji.
+    CHECK(viscous_pi(8.0, uj - ui, r_ij, r2) == Approx(8.0 * (uj - ui).dot(r_ji) / r2));
+    CHECK(delta_psi(rho_i, rho_j, gi, gj, r_ij) == -delta_psi(rho_j, rho_i, gj, gi, r_ji));
+    CHECK(delta_psi(rho_i, rho_j, gi, gj, r_ij) ==
+          Approx((rho_j - rho_i) - 0.5 * (gi + gj).dot(r_ji)));
+    const double F = W.gradient_factor(std::sqrt(r2));
+    CHECK(delta_weight(F) == Approx(2.0 * r_ji.dot(grad_ij) / r2));
+    CHECK(delta_weight(F) >= 0.0);
     CHECK(divergence_term(uj - ui, grad_ij) == divergence_term(ui - uj, grad_ji));
   }
 }

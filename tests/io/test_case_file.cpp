@@ -66,7 +66,7 @@ TEST_CASE("Bad case files are refused with the key and line") {
   refused(base + "[scheme]\nfoo = 1\n", "test.toml:13: key 'scheme.foo': unknown key");
   refused(base + "[nonsense]\nfoo = 1\n", "unknown section [nonsense]");
   refused(base + "[scheme]\ndelta = \"big\"\n", "key 'scheme.delta': must be a number");
-  refused(base + "[scheme]\ncfl = 3.0\n", "scheme.cfl': must lie in (0, 2.5]");
+  refused(base + "[scheme]\ncfl = 3.5\n", "scheme.cfl': must lie in (0, 3]");
   refused(base + "[case]\nname = 3\n", "key 'case.name': must be a string");
   refused(base + "[initial]\nflow = \"vortex\"\n", "known: rest, taylor_green");
   refused("[fluid]\nRe = 1.0\nc0 = 1.0\n[time]\nend = 1.0\n", "key 'domain.box': missing");

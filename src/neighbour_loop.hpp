@@ -1,0 +1,66 @@
+// The one loop over particles and their neighbours that every pass uses: cells in
+// fixed chunks (deterministic sums), the block of cells around each cell gathered
+// once into contiguous arrays, and for each particle the list of its neighbours.
+#pragma once
+
+#include "neighbour_grid.hpp"
+#include "parallel.hpp"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace dsph {
+
+// The neighbours of one particle, as slots into its cell block: for the n-th
+// neighbour, s = slot[n], its index is j[s] and r_ij = r_i - r_j is (dx[s], dy[s]).
+struct NeighbourList {
+  std::vector<std::int32_t> slot;
+  std::size_t size = 0;
+  const std::int32_t* j = nullptr;
+  const double* dx = nullptr;
+  const double* dy = nullptr;
+  const double* r2 = nullptr;
+};
+
+// The points of the block of cells around one cell, with the periodic shift of each
+// cell, so that r_i - r_j = (x_i - x_j) - shift exactly as the grid computes it.
+struct CellBlock {
+  std::vector<std::int32_t> index;
+  std::vector<double> x, y, shift_x, shift_y;
+  std::size_t size = 0;
+  // Scratch for the displacements of every point of the block from one particle.
+  mutable std::vector<double> dx, dy, r2;
+
+  void gather(const NeighbourGrid& grid, int cell, const PerAxis<const double*>& r);
+  // Fills the neighbours of the point (xi, yi) within the support (r2 > 0).
+  void neighbours_of(double xi, double yi, double support2, NeighbourList& out) const;
+};
+
+// Calls body(i, neighbours, partial) for every point i of `grid` with its
+// neighbours among the points of `grid`, cell by cell; the partial sums (N doubles)
+// are added in a fixed order, so the result is the same for any thread count.
+template <std::size_t N, class Body>
+std::array<double, N> for_each_particle(const NeighbourGrid& grid, const PerAxis<const double*>& r,
+                                        Body&& body) {
+  const std::ptrdiff_t cells = static_cast<std::ptrdiff_t>(grid.cell_count());
+  const double support2 = grid.support() * grid.support();
+  return deterministic_sum<N>(
+      cells, [&](std::ptrdiff_t begin, std::ptrdiff_t end, std::array<double, N>& partial) {
+        CellBlock block;
+        NeighbourList list;
+        for (std::ptrdiff_t c = begin; c < end; ++c) {
+          const auto [first, last] = grid.cell_range(static_cast<int>(c));
+          if (first == last)
+            continue;
+          block.gather(grid, static_cast<int>(c), r);
+          for (std::int32_t k = first; k < last; ++k) {
+            const std::int32_t i = grid.sorted()[k];
+            block.neighbours_of(r[0][i], r[1][i], support2, list);
+            body(i, list, partial);
+          }
+        }
+      });
+}
+
+} // namespace dsph
