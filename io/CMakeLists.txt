@@ -9,10 +9,12 @@ configure_file(default_case.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_case.hpp 
 
 add_library(deltasph_io
   case_file.cpp
+  case_reader.cpp
+  resolved_case.cpp
   case_schema.cpp
   csv_table.cpp
   summary.cpp)
 target_include_directories(deltasph_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                        PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(deltasph_io PUBLIC deltasph_core
-                                  PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+                                  PUBLIC tomlplusplus::tomlplusplus PRIVATE nlohmann_json::nlohmann_json)

@@ -31,6 +31,16 @@ const std::vector<KeySpec>& case_schema() {
       {"time.end", T::real, nullptr, "s", "end time (required)"},
       {"time.ledger_every_steps", T::integer, "10", "steps", "ledger sample interval"},
       {"initial.flow", T::text, "\"rest\"", "", "initial flow: rest or taylor_green"},
+      // [[body]]: one table per solid body.
+      {"body.name", T::text, nullptr, "", "body name (default body<k>), used in ledger columns"},
+      {"body.shape", T::text, nullptr, "", "circle, ellipse, polygon or stl (required)"},
+      {"body.center", T::vec2, nullptr, "m", "placement of the body-frame origin (required)"},
+      {"body.radius", T::real, nullptr, "m", "circle radius"},
+      {"body.semi_axes", T::vec2, nullptr, "m", "ellipse semi-axes [a, b]"},
+      {"body.file", T::text, nullptr, "", "polygon or STL file, relative to the case file"},
+      {"body.angle_deg", T::real, "0.0", "deg", "rotation about center"},
+      {"body.scale", T::real, "1.0", "-", "scale of polygon and STL coordinates"},
+      {"body.slice_z", T::real, "0.0", "m", "STL: the cutting plane z = slice_z"},
   };
   return schema;
 }

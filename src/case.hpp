@@ -2,10 +2,12 @@
 // and advance a run. Reading and checking case files is io/'s business.
 #pragma once
 
+#include "body_shape.hpp"
 #include "dimension.hpp"
 #include "domain.hpp"
 
 #include <string>
+#include <vector>
 
 namespace dsph {
 
@@ -50,6 +52,8 @@ struct Case {
   struct Initial {
     InitialFlow flow = InitialFlow::rest;
   } initial;
+
+  std::vector<BodyShape> bodies;
 
   double h() const { return resolution.h_over_dx * resolution.dx; }
 };

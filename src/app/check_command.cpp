@@ -1,8 +1,9 @@
-// `deltasph check`: validate a case and report what a run of it would cost.
+// `deltasph check`: validate a case and its geometry, and report what a run of it
+// would hold and cost.
 #include "commands.hpp"
 
 #include "case_file.hpp"
-#include "initial_conditions.hpp"
+#include "geometry/scene.hpp"
 #include "time_step.hpp"
 
 #include <cstdio>
@@ -10,18 +11,35 @@
 namespace dsph::app {
 
 namespace {
-// Measured with deltasph-bench on the 2-core reference machine (README, Performance).
-constexpr double reference_updates_per_s = 1.0e6;
+// Measured with deltasph-bench at 10^6 particles on the 2-core reference machine
+// (README, Performance): about 2 million particle-stage updates per second.
+constexpr double reference_updates_per_s = 2.0e6;
 } // namespace
+
+geometry::Scene build_scene(const Case& c) {
+  geometry::SceneSpec spec;
+  spec.domain = c.domain;
+  spec.dx = c.resolution.dx;
+  spec.h = c.h();
+  spec.bodies = c.bodies;
+  return geometry::build_scene(spec);
+}
 
 int check_command(const Options& options) {
   const io::LoadedCase loaded = io::load_case(*options.case_path, options.overrides);
   const Case& c = loaded.data;
-  const std::size_t fluid = fill_tank(c).size();
+  const geometry::Scene scene = build_scene(c);
   const TimeStep ts = choose_time_step(c);
-  const double updates = 4.0 * static_cast<double>(fluid) * static_cast<double>(ts.steps);
+  std::size_t ghosts = 0;
+  for (const geometry::Solid& s : scene.solids)
+    ghosts += s.ghost_count();
+  const double particles = static_cast<double>(scene.fluid.size() + ghosts);
+  const double updates = 4.0 * particles * static_cast<double>(ts.steps);
   std::printf("case %s (%s): valid\n", c.name.c_str(), loaded.source.c_str());
-  std::printf("  particles: %zu fluid, 0 ghost\n", fluid);
+  std::printf("  particles: %zu fluid, %zu ghost\n", scene.fluid.size(), ghosts);
+  for (const geometry::Solid& s : scene.solids)
+    std::printf("  solid %-12s %6zu body nodes, %7zu ghosts\n", s.name.c_str(),
+                s.node_position.size(), s.ghost_count());
   std::printf("  dx = %.6g m, h = %.6g m, D/dx = %.4g\n", c.resolution.dx, c.h(),
               c.reference.L / c.resolution.dx);
   std::printf("  dt = %.6g s (%s limit; acoustic %.4g, viscous %.4g, body force %.4g)\n", ts.dt,

@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
     if (options.command == "check")
       return check_command(options);
     return run_command(options);
-  } catch (const dsph::io::InputError& e) {
+  } catch (const dsph::InputError& e) {
     std::fprintf(stderr, "deltasph: %s\n", e.what());
     return 1;
   } catch (const std::exception& e) {

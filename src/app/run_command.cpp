@@ -6,6 +6,7 @@
 #include "case_file.hpp"
 #include "csv_table.hpp"
 #include "initial_conditions.hpp"
+#include "input_error.hpp"
 #include "parallel.hpp"
 #include "progress.hpp"
 #include "simulation.hpp"
@@ -36,6 +37,12 @@ double relative_balance(const LedgerRow& row, const Energies& initial) {
 int run_command(const Options& options) {
   const io::LoadedCase loaded = load(options);
   const Case& c = loaded.data;
+  const geometry::Scene scene = build_scene(c); // checks the geometry before anything runs
+  if (!scene.solids.empty())
+    throw InputError(loaded.source +
+                     ": solid bodies and tank walls cannot be run yet (the boundary "
+                     "issue); `deltasph check` builds and checks them; make every axis "
+                     "periodic and remove [[body]] to run");
   if (options.threads > 0)
     set_thread_count(options.threads);
   const std::filesystem::path out = options.out_dir ? *options.out_dir : "out/" + c.name;

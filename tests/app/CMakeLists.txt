@@ -21,3 +21,11 @@ expect_status("missing case file exits 1" 1 "nope.toml: cannot open" ${app} chec
 expect_status("negative dx exits 1" 1 "resolution.dx: must be positive" ${app} run ${tg} --set resolution.dx=-0.1 --out ${work}/neg)
 expect_status("unknown option exits 1" 1 "unknown option --frobnicate" ${app} run --frobnicate)
 expect_status("check prints counts and cost" 0 "10000 fluid.*dt = .*cost" ${app} check ${tg})
+
+# Geometry reaches the command: counts per solid, and refusals naming the file.
+set(cases ${PROJECT_SOURCE_DIR}/cases)
+expect_status("check builds a polygon body and the walls" 0 "solid wing .* body nodes.*solid walls" ${app} check ${cases}/naca0012.toml)
+expect_status("check builds an STL body" 0 "solid prism .* ghosts" ${app} check ${cases}/square_prism.toml)
+expect_status("a self-intersecting polygon exits 1 naming the file" 1 "bowtie.poly.*intersect" ${app} check ${CMAKE_CURRENT_SOURCE_DIR}/data/bowtie.toml)
+expect_status("a body outside the tank exits 1" 1 "not inside the tank" ${app} check ${cases}/square_prism.toml --set body[0].center=[0.2,2])
+expect_status("run refuses solids until the boundary issue" 1 "cannot be run yet" ${app} run ${cases}/naca0012.toml --out ${work}/naca)

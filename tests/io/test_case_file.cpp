@@ -84,8 +84,45 @@ TEST_CASE("Impossible values are refused") {
   refused(minimal, "--set domain.box: upper corner", {"domain.box=[[0,0],[-1,1]]"});
   refused(minimal, "whole number of dx", {"resolution.D_over_dx=33.3"});
   refused(minimal, "must be a finite number", {"fluid.rho0=nan"});
-  refused(minimal, "solid tank walls are not available yet", {"domain.periodic=[true,false]"});
   refused(minimal, "give either fluid.nu or fluid.Re", {"fluid.nu=0.1"});
+}
+
+TEST_CASE("Bodies are read from [[body]] tables with their defaults and paths") {
+  const std::string text = std::string(minimal) + R"(
+[[body]]
+name = "cyl"
+shape = "circle"
+center = [0.5, 0.5]
+radius = 0.1
+[[body]]
+shape = "polygon"
+file = "shapes/square.poly"
+center = [0.2, 0.2]
+angle_deg = 30
+)";
+  const LoadedCase c = load_case_text(text, "dir/test.toml", "dir");
+  REQUIRE(c.data.bodies.size() == 2);
+  CHECK(c.data.bodies[0].name == "cyl");
+  CHECK(c.data.bodies[0].radius == 0.1);
+  CHECK(c.data.bodies[1].name == "body1");
+  const std::string absolute = std::filesystem::absolute("dir/shapes/square.poly").string();
+  CHECK(c.data.bodies[1].file == absolute);
+  CHECK(c.data.bodies[1].angle_deg == 30.0);
+  CHECK(c.data.bodies[1].scale == 1.0);
+  CHECK(c.resolved_toml.find("[[body]]") != std::string::npos);
+  const LoadedCase again = load_case_text(c.resolved_toml, "resolved.toml", ".");
+  CHECK(again.data.bodies[1].file == absolute);
+  CHECK(again.data.bodies[0].center == c.data.bodies[0].center);
+  const LoadedCase moved = load_case_text(text, "dir/test.toml", "dir", {"body[0].radius=0.2"});
+  CHECK(moved.data.bodies[0].radius == 0.2);
+  refused(std::string(minimal) + "[[body]]\nshape = \"circle\"\ncenter = [0.5, 0.5]\nradus = 1\n",
+          "key 'body[0].radus': unknown key");
+  refused(std::string(minimal) + "[[body]]\nshape = \"blob\"\ncenter = [0.5, 0.5]\n",
+          "known: circle, ellipse, polygon, stl");
+  refused(std::string(minimal) + "[[body]]\nshape = \"circle\"\ncenter = [0.5, 0.5]\n",
+          "key 'body[0].radius': missing");
+  refused(std::string(minimal) + "[body]\nshape = \"circle\"\n", "[[body]] tables");
+  refused(minimal, "the case has no body[3]", {"body[3].radius=1"});
 }
 
 TEST_CASE("A missing case file is refused with its name") {

@@ -4,11 +4,11 @@
 
 #include <stdexcept>
 
-namespace dsph::io {
+namespace dsph {
 
 class InputError : public std::runtime_error {
 public:
   using std::runtime_error::runtime_error;
 };
 
-} // namespace dsph::io
+} // namespace dsph

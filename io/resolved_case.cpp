@@ -1,0 +1,105 @@
+// Writing a case back as TOML in schema order, numbers at full precision.
+#include "resolved_case.hpp"
+
+#include "case_schema.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+
+namespace dsph::io {
+
+namespace {
+
+// The shortest decimal form that reads back as the same double.
+std::string shortest(double v) {
+  char buffer[32];
+  for (int digits = 15; digits <= 17; ++digits) {
+    std::snprintf(buffer, sizeof buffer, "%.*g", digits, v);
+    if (std::strtod(buffer, nullptr) == v)
+      break;
+  }
+  std::string s = buffer;
+  if (s.find_first_of(".eEni") == std::string::npos)
+    s += ".0";
+  return s;
+}
+
+std::string format_value(const toml::node& n) {
+  std::ostringstream out;
+  if (const toml::array* a = n.as_array()) {
+    out << "[";
+    for (std::size_t k = 0; k < a->size(); ++k)
+      out << (k ? ", " : "") << format_value((*a)[k]);
+    out << "]";
+  } else if (n.is_integer()) {
+    out << *n.value<int64_t>();
+  } else if (n.is_floating_point()) {
+    out << shortest(*n.value<double>());
+  } else if (n.is_boolean()) {
+    out << (*n.value<bool>() ? "true" : "false");
+  } else {
+    out << toml::value<std::string>(*n.value<std::string>());
+  }
+  return out.str();
+}
+
+void write_key(std::ostringstream& out, const KeySpec& k, const std::string& name,
+               const std::string& value) {
+  out << name << " = " << value << "  # " << k.meaning;
+  if (*k.unit)
+    out << " [" << k.unit << "]";
+  out << "\n";
+}
+
+} // namespace
+
+std::string resolved_case_text(const toml::table& table, const Case& c, const std::string& source) {
+  std::ostringstream out;
+  out << "# Resolved case: every key of " << source << " with defaults filled in.\n";
+  out << "# Derived: Re = " << (c.fluid.nu > 0 ? c.reference.U * c.reference.L / c.fluid.nu : 0)
+      << ", mach = " << c.reference.U / c.fluid.c0
+      << ", D_over_dx = " << c.reference.L / c.resolution.dx << ", h = " << c.h() << " m\n";
+  std::string section;
+  for (const KeySpec& k : case_schema()) {
+    const std::string path = k.path;
+    if (path == "fluid.Re" || path == "fluid.mach" || path == "resolution.D_over_dx" ||
+        path.rfind("body.", 0) == 0)
+      continue;
+    const auto dot = path.find('.');
+    if (path.substr(0, dot) != section) {
+      section = path.substr(0, dot);
+      out << "\n[" << section << "]\n";
+    }
+    std::string value;
+    if (path == "fluid.nu")
+      value = shortest(c.fluid.nu);
+    else if (path == "fluid.c0")
+      value = shortest(c.fluid.c0);
+    else if (path == "resolution.dx")
+      value = shortest(c.resolution.dx);
+    else
+      value = format_value(*table.at_path(path).node());
+    write_key(out, k, path.substr(dot + 1), value);
+  }
+  const toml::array* bodies = table["body"].as_array();
+  for (std::size_t b = 0; b < c.bodies.size(); ++b) {
+    const toml::table& body = *(*bodies)[b].as_table();
+    out << "\n[[body]]\n";
+    for (const KeySpec& k : case_schema()) {
+      const std::string path = k.path;
+      if (path.rfind("body.", 0) != 0)
+        continue;
+      const std::string key = path.substr(5);
+      if (key == "name")
+        write_key(out, k, key, format_value(toml::value<std::string>(c.bodies[b].name)));
+      else if (key == "file" && !c.bodies[b].file.empty())
+        write_key(out, k, key, format_value(toml::value<std::string>(c.bodies[b].file)));
+      else if (const toml::node* n = body.at_path(key).node())
+        write_key(out, k, key, format_value(*n));
+    }
+  }
+  return out.str();
+}
+
+} // namespace dsph::io
