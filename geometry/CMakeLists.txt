@@ -3,6 +3,7 @@
 find_package(CGAL REQUIRED)
 
 add_library(deltasph_geometry
+  case_scene.cpp
   analytic_shapes.cpp
   lattice.cpp
   outline_checks.cpp # CGAL: Polygon_2

@@ -13,6 +13,7 @@ add_library(deltasph_io
   resolved_case.cpp
   case_schema.cpp
   csv_table.cpp
+  motion_table.cpp
   summary.cpp)
 target_include_directories(deltasph_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                        PRIVATE ${CMAKE_CURRENT_BINARY_DIR})

@@ -5,6 +5,7 @@
 #include "case_reader.hpp"
 #include "case_schema.hpp"
 #include "default_case.hpp"
+#include "motion_table.hpp"
 #include "resolved_case.hpp"
 
 #include <cmath>
@@ -95,7 +96,61 @@ InitialFlow initial_flow(const CaseReader& in) {
     return InitialFlow::rest;
   if (name == "taylor_green")
     return InitialFlow::taylor_green;
-  in.fail("initial.flow", "unknown initial flow '" + name + "' (known: rest, taylor_green)");
+  if (name == "hydrostatic")
+    return InitialFlow::hydrostatic;
+  in.fail("initial.flow",
+          "unknown initial flow '" + name + "' (known: rest, taylor_green, hydrostatic)");
+}
+
+ViscousExtension viscous_extension(const CaseReader& in) {
+  const std::string name = in.text("scheme.viscous_extension");
+  std::string known;
+  for (const ViscousExtensionName& e : viscous_extensions()) {
+    if (name == e.name)
+      return e.value;
+    known += (known.empty() ? "" : ", ") + std::string(e.name);
+  }
+  in.fail("scheme.viscous_extension",
+          "unknown viscous extension '" + name + "' (known: " + known + ")");
+}
+
+std::filesystem::path resolve(const std::filesystem::path& directory, const std::string& file) {
+  // Absolute, so that the resolved case.toml in the output folder still finds it.
+  const std::filesystem::path f = file;
+  return std::filesystem::absolute(f.is_absolute() ? f : directory / f).lexically_normal();
+}
+
+MotionLaw read_motion(CaseReader& in, const std::string& p, const Case& c,
+                      const std::filesystem::path& directory) {
+  MotionLaw m;
+  try {
+    m.law = motion_law_from_name(in.text(p + "law"));
+  } catch (const std::invalid_argument& e) {
+    in.fail(p + "law", e.what());
+  }
+  m.velocity = in.vec2(p + "velocity");
+  m.omega = in.real(p + "omega");
+  m.t_ramp = in.real(p + "t_ramp");
+  if (m.law == MotionLawKind::ramp_brake) {
+    m.t_brake_start = in.real(p + "t_brake_start");
+    m.t_stop = in.real(p + "t_stop");
+  }
+  if (m.law == MotionLawKind::erf) {
+    m.sigma = in.has(p + "sigma") ? in.real(p + "sigma")
+                                  : erf_default_sigma(c.reference.L, c.reference.U);
+    m.t0 = in.has(p + "t0") ? in.real(p + "t0") : erf_default_t0(m.sigma);
+  }
+  if (m.law == MotionLawKind::table) {
+    const std::string file = resolve(directory, in.text(p + "file")).string();
+    m.table = read_motion_table(file);
+    in.table().at_path(p + "file").ref<std::string>() = file; // absolute in case.toml
+  }
+  try {
+    check_motion_law(m);
+  } catch (const std::invalid_argument& e) {
+    in.fail(p + "law", e.what());
+  }
+  return m;
 }
 
 double alternative(const CaseReader& in, const std::string& a, const std::string& b) {
@@ -111,8 +166,8 @@ void require_positive(const CaseReader& in, const std::string& key, double v) {
     in.fail(key, "must be positive (got " + std::to_string(v) + ")");
 }
 
-BodyShape read_body(const CaseReader& in, std::size_t k, const std::filesystem::path& directory) {
-  const std::string p = "body[" + std::to_string(k) + "].";
+BodyShape read_shape(const CaseReader& in, const std::string& p,
+                     const std::filesystem::path& directory, std::size_t k) {
   BodyShape b;
   b.name = in.has(p + "name") ? in.text(p + "name") : "body" + std::to_string(k);
   b.shape = in.text(p + "shape");
@@ -129,18 +184,14 @@ BodyShape read_body(const CaseReader& in, std::size_t k, const std::filesystem::
     if (!(b.semi_axes[0] > 0.0 && b.semi_axes[1] > 0.0))
       in.fail(p + "semi_axes", "must both be positive");
   } else if (b.shape == "polygon" || b.shape == "stl") {
-    const std::filesystem::path file = in.text(p + "file");
-    // Absolute, so that the resolved case.toml in the output folder still finds it.
-    b.file = std::filesystem::absolute(file.is_absolute() ? file : directory / file)
-                 .lexically_normal()
-                 .string();
+    b.file = resolve(directory, in.text(p + "file")).string();
   } else {
     in.fail(p + "shape", "unknown shape '" + b.shape + "' (known: circle, ellipse, polygon, stl)");
   }
   return b;
 }
 
-Case read_case(const CaseReader& in, const std::filesystem::path& directory) {
+Case read_case(CaseReader& in, const std::filesystem::path& directory) {
   Case c;
   c.name = in.text("case.name");
   c.description = in.text("case.description");
@@ -198,6 +249,8 @@ Case read_case(const CaseReader& in, const std::filesystem::path& directory) {
     in.fail("time.ledger_every_steps", "must be at least 1");
   c.time.ledger_every_steps = static_cast<int>(every);
   c.initial.flow = initial_flow(in);
+  c.initial.velocity = in.vec2("initial.velocity");
+  c.scheme.viscous_extension = viscous_extension(in);
 
   for (int a = 0; a < dim; ++a) {
     if (!c.domain.periodic[a])
@@ -209,8 +262,11 @@ Case read_case(const CaseReader& in, const std::filesystem::path& directory) {
     if (c.domain.length(a) < 3.0 * 2.0 * c.h())
       in.fail("domain.box", "a periodic side must be at least three kernel supports (6h) long");
   }
-  for (std::size_t k = 0; k < in.body_count(); ++k)
-    c.bodies.push_back(read_body(in, k, directory));
+  for (std::size_t k = 0; k < in.body_count(); ++k) {
+    const std::string p = "body[" + std::to_string(k) + "].";
+    c.bodies.push_back(
+        {read_shape(in, p, directory, k), read_motion(in, p + "motion.", c, directory)});
+  }
   return c;
 }
 

@@ -28,9 +28,12 @@ const std::vector<KeySpec>& case_schema() {
       {"scheme.cfl", T::real, "1.0", "-", "acoustic Courant number, dt = cfl h / (c0 + U)"},
       {"scheme.delta_renormalised", T::boolean, "true", "",
        "psi_ji with the renormalised density gradients (false: rho_j - rho_i)"},
+      {"scheme.viscous_extension", T::text, "\"u0m\"", "",
+       "ghost velocity of the viscous term: u0m, noslip_mirror or normal_kept"},
       {"time.end", T::real, nullptr, "s", "end time (required)"},
       {"time.ledger_every_steps", T::integer, "10", "steps", "ledger sample interval"},
-      {"initial.flow", T::text, "\"rest\"", "", "initial flow: rest or taylor_green"},
+      {"initial.flow", T::text, "\"rest\"", "", "initial flow: rest, taylor_green or hydrostatic"},
+      {"initial.velocity", T::vec2, "[0.0, 0.0]", "m/s", "uniform velocity added to the flow"},
       // [[body]]: one table per solid body.
       {"body.name", T::text, nullptr, "", "body name (default body<k>), used in ledger columns"},
       {"body.shape", T::text, nullptr, "", "circle, ellipse, polygon or stl (required)"},
@@ -41,6 +44,16 @@ const std::vector<KeySpec>& case_schema() {
       {"body.angle_deg", T::real, "0.0", "deg", "rotation about center"},
       {"body.scale", T::real, "1.0", "-", "scale of polygon and STL coordinates"},
       {"body.slice_z", T::real, "0.0", "m", "STL: the cutting plane z = slice_z"},
+      // [body.motion]: the prescribed rigid motion of each body.
+      {"body.motion.law", T::text, "\"fixed\"", "", "fixed, ramp, ramp_brake, erf or table"},
+      {"body.motion.velocity", T::vec2, "[0.0, 0.0]", "m/s", "cruise velocity U"},
+      {"body.motion.omega", T::real, "0.0", "rad/s", "cruise angular velocity"},
+      {"body.motion.t_ramp", T::real, "1.0", "s", "ramp, ramp_brake: duration of the start"},
+      {"body.motion.t_brake_start", T::real, nullptr, "s", "ramp_brake: braking starts"},
+      {"body.motion.t_stop", T::real, nullptr, "s", "ramp_brake: at rest from here on"},
+      {"body.motion.sigma", T::real, nullptr, "s", "erf: width (default 0.2 L / U)"},
+      {"body.motion.t0", T::real, nullptr, "s", "erf: centre (default sigma sqrt(ln 1000))"},
+      {"body.motion.file", T::text, nullptr, "", "table: rows t ux uy [omega]"},
   };
   return schema;
 }

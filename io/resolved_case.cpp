@@ -85,18 +85,36 @@ std::string resolved_case_text(const toml::table& table, const Case& c, const st
   const toml::array* bodies = table["body"].as_array();
   for (std::size_t b = 0; b < c.bodies.size(); ++b) {
     const toml::table& body = *(*bodies)[b].as_table();
+    const Case::Body& cb = c.bodies[b];
     out << "\n[[body]]\n";
+    bool motion_header = false;
     for (const KeySpec& k : case_schema()) {
       const std::string path = k.path;
       if (path.rfind("body.", 0) != 0)
         continue;
       const std::string key = path.substr(5);
+      const bool motion = key.rfind("motion.", 0) == 0;
+      const std::string name = motion ? key.substr(7) : key;
+      std::string value;
       if (key == "name")
-        write_key(out, k, key, format_value(toml::value<std::string>(c.bodies[b].name)));
-      else if (key == "file" && !c.bodies[b].file.empty())
-        write_key(out, k, key, format_value(toml::value<std::string>(c.bodies[b].file)));
+        value = format_value(toml::value<std::string>(cb.shape.name));
+      else if (key == "file" && !cb.shape.file.empty())
+        value = format_value(toml::value<std::string>(cb.shape.file));
+      else if (key == "motion.sigma" && cb.motion.law == MotionLawKind::erf)
+        value = shortest(cb.motion.sigma);
+      else if (key == "motion.t0" && cb.motion.law == MotionLawKind::erf)
+        value = shortest(cb.motion.t0);
+      else if (key == "motion.file" && body.at_path(key))
+        value = format_value(toml::value<std::string>(*body.at_path(key).value<std::string>()));
       else if (const toml::node* n = body.at_path(key).node())
-        write_key(out, k, key, format_value(*n));
+        value = format_value(*n);
+      if (value.empty())
+        continue;
+      if (motion && !motion_header) {
+        out << "[body.motion]\n";
+        motion_header = true;
+      }
+      write_key(out, k, name, value);
     }
   }
   return out.str();

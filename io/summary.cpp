@@ -20,6 +20,11 @@ void write_summary(const std::filesystem::path& path, const RunSummary& s) {
   j["particle_stage_updates_per_s"] = s.particle_stage_updates_per_s;
   j["final_relative_balance_residual"] = s.final_relative_balance_residual;
   j["max_relative_identity_residual"] = s.max_relative_identity_residual;
+  j["max_relative_eq17_residual"] = s.max_relative_eq17_residual;
+  j["ghost_extension"] = {{"shepard_fallbacks", s.shepard_fallbacks},
+                          {"mirror_nodes_without_fluid", s.mirror_nodes_without_fluid}};
+  j["particles_inside_bodies"] = {{"largest_count", s.particles_inside_bodies},
+                                  {"deepest_below_surface_dx", s.max_penetration_dx}};
   j["threads"] = s.threads;
   if (!s.message.empty())
     j["message"] = s.message;

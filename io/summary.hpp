@@ -19,6 +19,11 @@ struct RunSummary {
   double particle_stage_updates_per_s = 0.0;
   double final_relative_balance_residual = 0.0;
   double max_relative_identity_residual = 0.0;
+  double max_relative_eq17_residual = 0.0;
+  long long shepard_fallbacks = 0;          // MLS at a mirror node fell back to Shepard
+  long long mirror_nodes_without_fluid = 0; // no fluid particle near the mirror node
+  std::size_t particles_inside_bodies = 0;  // largest count seen at a ledger sample
+  double max_penetration_dx = 0.0;          // deepest of them below the surface, in dx
   int threads = 1;
   std::string message;
 };

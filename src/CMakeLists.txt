@@ -1,9 +1,12 @@
 # The delta-SPH core: no CGAL, VTK or HDF5 here.
 add_library(deltasph_core
   atomic_file.cpp
+  body_motion.cpp
   density_gradient.cpp
   fluid_fields.cpp
   fluid_rhs.cpp
+  ghost_extension.cpp
+  ghost_particles.cpp
   initial_conditions.cpp
   ledger.cpp
   neighbour_grid.cpp
@@ -11,6 +14,7 @@ add_library(deltasph_core
   parallel.cpp
   runge_kutta.cpp
   simulation.cpp
+  solid.cpp
   time_step.cpp)
 target_include_directories(deltasph_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(deltasph_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)

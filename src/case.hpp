@@ -2,9 +2,11 @@
 // and advance a run. Reading and checking case files is io/'s business.
 #pragma once
 
+#include "body_motion.hpp"
 #include "body_shape.hpp"
 #include "dimension.hpp"
 #include "domain.hpp"
+#include "viscous_extension.hpp"
 
 #include <string>
 #include <vector>
@@ -12,7 +14,8 @@
 namespace dsph {
 
 // Initial flow fields on the fluid lattice.
-enum class InitialFlow { rest, taylor_green };
+// hydrostatic: p = rho0 |g| (H - h) below the top of the tank, plus p_background.
+enum class InitialFlow { rest, taylor_green, hydrostatic };
 
 struct Case {
   std::string name = "case";
@@ -42,6 +45,7 @@ struct Case {
     double delta = 0.1;
     double cfl = 1.0; // acoustic Courant number on h / c0
     bool delta_renormalised = true;
+    ViscousExtension viscous_extension = ViscousExtension::u0m;
   } scheme;
 
   struct Time {
@@ -51,9 +55,14 @@ struct Case {
 
   struct Initial {
     InitialFlow flow = InitialFlow::rest;
+    Vec velocity = Vec::Zero(); // uniform velocity added to the flow [m/s]
   } initial;
 
-  std::vector<BodyShape> bodies;
+  struct Body {
+    BodyShape shape;
+    MotionLaw motion;
+  };
+  std::vector<Body> bodies;
 
   double h() const { return resolution.h_over_dx * resolution.dx; }
 };

@@ -1,8 +1,6 @@
 // One pass over the neighbours for the renormalisation matrix and density gradient.
 #include "density_gradient.hpp"
 
-#include "neighbour_loop.hpp"
-
 #include <Eigen/LU>
 #include <cmath>
 
@@ -15,37 +13,44 @@ Vec renormalise(const Mat& moment, const Vec& raw) {
   return moment.inverse() * raw;
 }
 
+namespace {
+
+// Adds the neighbours' share of moment = sum grad W (x) r_ji V_j and
+// raw = sum (rho_j - rho_i) grad W V_j.
+void add_neighbours(const WendlandC2& kernel, const NeighbourList& nb, const double* rho,
+                    const double* V, double rho_i, Mat& moment, Vec& raw) {
+  for (std::size_t k = 0; k < nb.size; ++k) {
+    const std::int32_t s = nb.slot[k];
+    const std::int32_t j = nb.j[s];
+    const Vec r_ij(nb.dx[s], nb.dy[s]);
+    const Vec w = (kernel.gradient_factor(std::sqrt(nb.r2[s])) * V[j]) * r_ij;
+    moment.noalias() -= w * r_ij.transpose();
+    raw += (rho[j] - rho_i) * w;
+  }
+}
+
+} // namespace
+
 void compute_density_gradient(const SchemeParameters& scheme, const NeighbourGrid& grid,
-                              const double* rho, std::size_t, FluidFields& fields) {
+                              const double* rho, FluidFields& fields,
+                              const OtherPoints& ghost_points, const GhostParticles& ghosts) {
   const WendlandC2 kernel = scheme.kernel;
   const PerAxis<const double*> r{fields.position[0].data(), fields.position[1].data()};
   const double* V = fields.volume.data();
   double* grad_x = fields.density_gradient[0].data();
   double* grad_y = fields.density_gradient[1].data();
-  for_each_particle<0>(grid, r,
-                       [&](std::int32_t i, const NeighbourList& nb, std::array<double, 0>&) {
-                         // moment = sum grad_i W (x) r_ji V_j, raw = sum (rho_j - rho_i) grad W V_j
-                         double mxx = 0, mxy = 0, myx = 0, myy = 0, gx = 0, gy = 0;
-                         const double rho_i = rho[i];
-                         for (std::size_t k = 0; k < nb.size; ++k) {
-                           const std::int32_t s = nb.slot[k];
-                           const std::int32_t j = nb.j[s];
-                           const double FV = kernel.gradient_factor(std::sqrt(nb.r2[s])) * V[j];
-                           const double wx = FV * nb.dx[s], wy = FV * nb.dy[s];
-                           mxx -= wx * nb.dx[s];
-                           mxy -= wx * nb.dy[s];
-                           myx -= wy * nb.dx[s];
-                           myy -= wy * nb.dy[s];
-                           const double drho = rho[j] - rho_i;
-                           gx += drho * wx;
-                           gy += drho * wy;
-                         }
-                         Mat moment;
-                         moment << mxx, mxy, myx, myy;
-                         const Vec g = renormalise(moment, Vec(gx, gy));
-                         grad_x[i] = g[0];
-                         grad_y[i] = g[1];
-                       });
+  for_each_particle(
+      grid, r, ghost_points, 0,
+      [&](std::int32_t i, const NeighbourList& fluid, const NeighbourList& ghost, double*) {
+        Mat moment = Mat::Zero();
+        Vec raw = Vec::Zero();
+        add_neighbours(kernel, fluid, rho, V, rho[i], moment, raw);
+        add_neighbours(kernel, ghost, ghosts.density.data(), ghosts.volume.data(), rho[i], moment,
+                       raw);
+        const Vec g = renormalise(moment, raw);
+        grad_x[i] = g[0];
+        grad_y[i] = g[1];
+      });
 }
 
 } // namespace dsph

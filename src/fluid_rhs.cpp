@@ -1,8 +1,8 @@
-// The fluid-fluid pass: for each fluid particle i, the sums over its neighbours j of
-// the continuity, momentum and delta terms, and of its share of the ledger powers.
+// The pass that advances the flow: for each fluid particle i, the sums over its fluid
+// neighbours and, separately named, over its ghost neighbours, of the continuity,
+// momentum and delta terms, and of its share of every ledger power.
 #include "fluid_rhs.hpp"
 
-#include "neighbour_loop.hpp"
 #include "pair_terms.hpp"
 
 #include <cmath>
@@ -11,13 +11,40 @@ namespace dsph {
 
 namespace {
 
-enum PowerSlot { kEM, kEC, kPV, kPdelta, kSlots };
+enum FluidSlot { kEM, kEC, kPV, kPdelta, kFluidSlots };
+// Per solid: the 8 boundary powers in the order of BoundaryPowers, then Fp, Fv.
+enum SolidSlot {
+  kPsV,
+  kPsP,
+  kPsC,
+  kPbfP,
+  kPbfV,
+  kdPV,
+  kdPP,
+  kdPC,
+  kFpx,
+  kFpy,
+  kFvx,
+  kFvy,
+  kSolidSlots
+};
+
+// The sums of one fluid particle over its neighbours, before multiplication by V_i.
+struct ParticleSums {
+  double divergence = 0.0;  // sum_j (u_j - u_i) . grad W V_j
+  double diffusion = 0.0;   // D_i, eq. (2)
+  double dissipation = 0.0; // sum_j V_j pi_ij (u_j - u_i) . grad W, fluid j only
+  Vec pressure_force = Vec::Zero();
+  Vec viscous_force = Vec::Zero();
+};
 
 } // namespace
 
 StagePowers compute_fluid_rhs(const SchemeParameters& scheme, const NeighbourGrid& grid,
-                              const StateView<const double>& y, const double* mass, std::size_t,
-                              const FluidFields& fields, const StateView<double>& dydt) {
+                              const StateView<const double>& y, const double* mass,
+                              const FluidFields& fields, const OtherPoints& ghost_points,
+                              const GhostParticles& ghosts, std::size_t solid_count,
+                              const StateView<double>& dydt) {
   const WendlandC2 kernel = scheme.kernel;
   const PerAxis<const double*> r{fields.position[0].data(), fields.position[1].data()};
   const double* ux = y.u[0];
@@ -32,37 +59,73 @@ StagePowers compute_fluid_rhs(const SchemeParameters& scheme, const NeighbourGri
   const double delta_coefficient = scheme.delta * scheme.kernel.h() * scheme.eos.c0;
   const double renormalised = scheme.delta_renormalised ? 1.0 : 0.0;
   const Vec g = scheme.gravity;
+  const std::size_t slots = kFluidSlots + kSolidSlots * solid_count;
 
-  const auto sums = for_each_particle<kSlots>(
-      grid, r, [&](std::int32_t i, const NeighbourList& nb, std::array<double, kSlots>& power) {
+  const auto sums = for_each_particle(
+      grid, r, ghost_points, slots,
+      [&](std::int32_t i, const NeighbourList& fluid, const NeighbourList& ghost, double* power) {
         const Vec ui(ux[i], uy[i]);
-        const double rho_i = rho[i], p_i = p[i];
+        const double rho_i = rho[i], p_i = p[i], V_i = V[i];
         const Vec grad_i = renormalised * Vec(grad_x[i], grad_y[i]);
-        double divergence = 0.0;  // sum_j (u_j - u_i) . grad W V_j
-        double diffusion = 0.0;   // D_i, eq. (2)
-        double dissipation = 0.0; // sum_j V_j pi_ij (u_j - u_i) . grad W
-        Vec pressure_force = Vec::Zero();
-        Vec viscous_force = Vec::Zero();
-        for (std::size_t k = 0; k < nb.size; ++k) {
-          const std::int32_t s = nb.slot[k];
-          const std::int32_t j = nb.j[s];
-          const Vec r_ij(nb.dx[s], nb.dy[s]);
-          const double r2 = nb.r2[s];
+        ParticleSums sum;
+        for (std::size_t k = 0; k < fluid.size; ++k) {
+          const std::int32_t s = fluid.slot[k];
+          const std::int32_t j = fluid.j[s];
+          const Vec r_ij(fluid.dx[s], fluid.dy[s]);
+          const double r2 = fluid.r2[s];
           const double F = kernel.gradient_factor(std::sqrt(r2));
           const double Vj = V[j];
           const Vec gradW = F * r_ij;
           const Vec u_ji = Vec(ux[j], uy[j]) - ui;
           const double u_dot_grad = divergence_term(u_ji, gradW);
-          divergence += u_dot_grad * Vj;
+          sum.divergence += u_dot_grad * Vj;
           const Vec grad_j = renormalised * Vec(grad_x[j], grad_y[j]);
-          diffusion += delta_psi(rho_i, rho[j], grad_i, grad_j, r_ij) * delta_weight(F) * Vj;
-          pressure_force += ((p_i + p[j]) * Vj) * gradW;
+          sum.diffusion += delta_psi(rho_i, rho[j], grad_i, grad_j, r_ij) * delta_weight(F) * Vj;
+          sum.pressure_force += ((p_i + p[j]) * Vj) * gradW;
           const double pi_ij = viscous_pi(K, u_ji, r_ij, r2);
-          viscous_force += (pi_ij * Vj) * gradW;
-          dissipation += pi_ij * u_dot_grad * Vj;
+          sum.viscous_force += (pi_ij * Vj) * gradW;
+          sum.dissipation += pi_ij * u_dot_grad * Vj;
         }
-        const double drho = -rho_i * divergence + delta_coefficient * diffusion; // eq. (1)
-        const Vec du = (-pressure_force + mu * viscous_force) / rho_i + g;       // eq. (1)
+        // Ghost neighbours: u_g^C in continuity, p_g in the pressure term, u_g^V in the
+        // viscous term (section II-A). A ghost carries no density gradient of its own, so
+        // psi_ji uses <grad rho>_i alone, which keeps D_i exact for linear density fields.
+        for (std::size_t k = 0; k < ghost.size; ++k) {
+          const std::int32_t s = ghost.slot[k];
+          const std::int32_t j = ghost.j[s];
+          const Vec r_ij(ghost.dx[s], ghost.dy[s]);
+          const double r2 = ghost.r2[s];
+          const double F = kernel.gradient_factor(std::sqrt(r2));
+          const double Vj = ghosts.volume[j];
+          const double pj = ghosts.pressure[j];
+          const Vec gradW = F * r_ij;
+          const Vec uC_ji = Vec(ghosts.u_C[0][j], ghosts.u_C[1][j]) - ui;
+          const Vec uV_ji = Vec(ghosts.u_V[0][j], ghosts.u_V[1][j]) - ui;
+          const Vec u_B(ghosts.u_B[0][j], ghosts.u_B[1][j]);
+          const double continuity = divergence_term(uC_ji, gradW) * Vj;
+          sum.divergence += continuity;
+          sum.diffusion +=
+              delta_psi(rho_i, ghosts.density[j], grad_i, grad_i, r_ij) * delta_weight(F) * Vj;
+          const Vec pressure = ((p_i + pj) * Vj) * gradW;
+          sum.pressure_force += pressure;
+          const double pi_ij = viscous_pi(K, uV_ji, r_ij, r2);
+          const Vec viscous = (pi_ij * Vj) * gradW;
+          sum.viscous_force += viscous;
+          double* solid = power + kFluidSlots + kSolidSlots * ghosts.solid[j];
+          solid[kPsP] -= V_i * pressure.dot(ui);           // eq. (16)
+          solid[kPsV] += V_i * mu * viscous.dot(ui);       // eq. (16)
+          solid[kPsC] -= V_i * p_i * continuity;           // eq. (16)
+          solid[kPbfP] -= V_i * pressure.dot(u_B);         // eq. (13)
+          solid[kPbfV] += V_i * mu * viscous.dot(u_B);     // eq. (13)
+          solid[kdPV] += V_i * mu * viscous.dot(ui - u_B); // eq. (18), with u_Bj
+          solid[kdPP] -= V_i * pressure.dot(ui - u_B);     // eq. (18)
+          solid[kdPC] -= V_i * p_i * continuity;           // eq. (18): p_i (u_i - u^C_j)
+          solid[kFpx] -= V_i * pressure[0];                // eq. (12)
+          solid[kFpy] -= V_i * pressure[1];
+          solid[kFvx] += V_i * mu * viscous[0];
+          solid[kFvy] += V_i * mu * viscous[1];
+        }
+        const double drho = -rho_i * sum.divergence + delta_coefficient * sum.diffusion; // eq. (1)
+        const Vec du = (-sum.pressure_force + mu * sum.viscous_force) / rho_i + g;       // eq. (1)
         for (int a = 0; a < dim; ++a) {
           dydt.r[a][i] = ui[a];
           dydt.u[a][i] = du[a];
@@ -71,16 +134,30 @@ StagePowers compute_fluid_rhs(const SchemeParameters& scheme, const NeighbourGri
         const double m = mass[i];
         power[kEM] += m * ui.dot(du - g); // d(E_K + E_P)/dt, eq. (14)-(15)
         power[kEC] += m * p_i / (rho_i * rho_i) * drho;
-        power[kPV] += -0.5 * mu * V[i] * dissipation;                         // eq. (16)
-        power[kPdelta] += delta_coefficient * p_i / rho_i * diffusion * V[i]; // eq. (16)
+        power[kPV] += -0.5 * mu * V_i * sum.dissipation;                         // eq. (16)
+        power[kPdelta] += delta_coefficient * p_i / rho_i * sum.diffusion * V_i; // eq. (16)
       });
+
   StagePowers powers;
   powers.dEM_dt = sums[kEM];
   powers.dEC_dt = sums[kEC];
   powers.P_V = sums[kPV];
   powers.P_delta = sums[kPdelta];
-  dydt[Integral::Q_V] = -powers.P_V;         // eq. (20)
-  dydt[Integral::Q_delta] = -powers.P_delta; // eq. (20)
+  powers.solid.resize(solid_count);
+  powers.force.resize(solid_count);
+  for (std::size_t s = 0; s < solid_count; ++s) {
+    const double* v = sums.data() + kFluidSlots + kSolidSlots * s;
+    BoundaryPowers& b = powers.solid[s];
+    b = BoundaryPowers{v[kPsV], v[kPsP], v[kPsC], v[kPbfP], v[kPbfV], v[kdPV], v[kdPP], v[kdPC]};
+    powers.boundary += b;
+    powers.force[s].pressure = Vec(v[kFpx], v[kFpy]);
+    powers.force[s].viscous = Vec(v[kFvx], v[kFvy]);
+  }
+  dydt[Integral::Q_V] = -powers.P_V;            // eq. (20)
+  dydt[Integral::Q_delta] = -powers.P_delta;    // eq. (20)
+  dydt[Integral::W_bf] = powers.boundary.Pbf(); // eq. (20)
+  dydt[Integral::W_s] = powers.boundary.Ps();   // eq. (20)
+  dydt[Integral::dW] = powers.boundary.dP();    // eq. (21)
   return powers;
 }
 

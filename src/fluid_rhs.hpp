@@ -1,17 +1,25 @@
-// The delta-SPH right-hand side of eq. (1)-(2) over fluid-fluid pairs, with the
-// stage powers of the fluid ledger (eq. 15-16) summed in the same pass.
+// The delta-SPH right-hand side of eq. (1)-(2) over fluid-fluid and fluid-ghost
+// pairs, with the ledger powers (eq. 13, 15-18) and the forces (eq. 12) summed in the
+// same pass.
 #pragma once
 
 #include "fluid_fields.hpp"
+#include "ghost_particles.hpp"
 #include "ledger_powers.hpp"
 #include "neighbour_grid.hpp"
+#include "neighbour_loop.hpp"
+#include "scheme.hpp"
+#include "state.hpp"
 
 namespace dsph {
 
 // Fills dydt (dr/dt, du/dt, drho/dt, and the derivatives of the ledger integrals)
-// for n fluid particles; fields must hold pressure, volume and density gradient.
+// for the fluid particles of `grid`; fields must hold pressure, volume and density
+// gradient, and the ghosts (of solid_count solids) their extended fields.
 StagePowers compute_fluid_rhs(const SchemeParameters& scheme, const NeighbourGrid& grid,
-                              const StateView<const double>& y, const double* mass, std::size_t n,
-                              const FluidFields& fields, const StateView<double>& dydt);
+                              const StateView<const double>& y, const double* mass,
+                              const FluidFields& fields, const OtherPoints& ghost_points,
+                              const GhostParticles& ghosts, std::size_t solid_count,
+                              const StateView<double>& dydt);
 
 } // namespace dsph

@@ -38,29 +38,40 @@ double taylor_green_pressure(const Vec& x, double rho0, double U, double L, doub
   return -0.25 * rho0 * U * U * decay * (std::cos(2.0 * k * x[0]) + std::cos(2.0 * k * x[1]));
 }
 
+FluidParticles initial_particles(const Case& c, const std::vector<Vec>& positions) {
+  const double dx = c.resolution.dx;
+  const LinearEquationOfState eos{c.fluid.c0, c.fluid.rho0, c.fluid.p_background};
+  FluidParticles p;
+  for (const Vec& x : positions) {
+    Vec v = c.initial.velocity;
+    double pressure = c.fluid.p_background;
+    if (c.initial.flow == InitialFlow::taylor_green) {
+      v += taylor_green_velocity(x, c.reference.U, c.reference.L, c.fluid.nu, 0.0);
+      pressure +=
+          taylor_green_pressure(x, c.fluid.rho0, c.reference.U, c.reference.L, c.fluid.nu, 0.0);
+    } else if (c.initial.flow == InitialFlow::hydrostatic) {
+      // The free level is the top of the tank along -g.
+      const Vec top(c.fluid.gravity[0] > 0 ? c.domain.lo[0] : c.domain.hi[0],
+                    c.fluid.gravity[1] > 0 ? c.domain.lo[1] : c.domain.hi[1]);
+      pressure += c.fluid.rho0 * c.fluid.gravity.dot(x - top);
+    }
+    const double rho = eos.density(pressure);
+    p.push_back(x, v, rho, rho * dx * dx);
+  }
+  return p;
+}
+
 FluidParticles fill_tank(const Case& c) {
   const double dx = c.resolution.dx;
   const Domain& d = c.domain;
-  const LinearEquationOfState eos{c.fluid.c0, c.fluid.rho0, c.fluid.p_background};
   PerAxis<long> count{};
   for (int a = 0; a < dim; ++a)
     count[a] = std::lround(std::floor(d.length(a) / dx + 1e-9));
-  FluidParticles p;
-  for (long iy = 0; iy < count[1]; ++iy) {
-    for (long ix = 0; ix < count[0]; ++ix) {
-      const Vec x(d.lo[0] + (ix + 0.5) * dx, d.lo[1] + (iy + 0.5) * dx);
-      Vec v = Vec::Zero();
-      double pressure = c.fluid.p_background;
-      if (c.initial.flow == InitialFlow::taylor_green) {
-        v = taylor_green_velocity(x, c.reference.U, c.reference.L, c.fluid.nu, 0.0);
-        pressure +=
-            taylor_green_pressure(x, c.fluid.rho0, c.reference.U, c.reference.L, c.fluid.nu, 0.0);
-      }
-      const double rho = eos.density(pressure);
-      p.push_back(x, v, rho, rho * dx * dx);
-    }
-  }
-  return p;
+  std::vector<Vec> positions;
+  for (long iy = 0; iy < count[1]; ++iy)
+    for (long ix = 0; ix < count[0]; ++ix)
+      positions.emplace_back(d.lo[0] + (ix + 0.5) * dx, d.lo[1] + (iy + 0.5) * dx);
+  return initial_particles(c, positions);
 }
 
 } // namespace dsph

@@ -21,6 +21,9 @@ struct FluidParticles {
 
 // The lattice points of the tank, offset by dx/2 from its sides.
 FluidParticles fill_tank(const Case& c);
+// Fluid particles at the given positions (geometry/'s lattice around bodies), with the
+// case's initial flow and m_i = rho_i dx^2.
+FluidParticles initial_particles(const Case& c, const std::vector<Vec>& positions);
 
 // Moves every particle by a uniform random offset of at most amplitude * dx per
 // axis (deterministic for a seed), for tests and benchmarks off the lattice.

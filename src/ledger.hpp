@@ -50,12 +50,17 @@ struct LedgerRow {
   StagePowers powers;
   double Q_V = 0.0;
   double Q_delta = 0.0;
+  double W_bf = 0.0;
+  double W_s = 0.0;
+  double dW = 0.0;
   double identity_residual = 0.0;
-  double balance_residual = 0.0; // E_M + E_C + Q_V + Q_delta - (E_M0 + E_C0), eq. (21)
+  // E_M + E_C + Q_V - W_bf + (Q_delta - dW) - (E_M0 + E_C0), eq. (21)
+  double balance_residual = 0.0;
 };
 
-// Column names, in the order of DESIGN.md, and the values of a row in that order.
-std::vector<std::string> ledger_columns();
+// Column names, in the order of DESIGN.md (then each solid's boundary powers as
+// "<solid>:Ps_V" and so on), and the values of a row in that order.
+std::vector<std::string> ledger_columns(const std::vector<std::string>& solids);
 std::vector<double> ledger_values(const LedgerRow& row);
 
 } // namespace dsph

@@ -37,30 +37,43 @@ struct CellBlock {
   void neighbours_of(double xi, double yi, double support2, NeighbourList& out) const;
 };
 
-// Calls body(i, neighbours, partial) for every point i of `grid` with its
-// neighbours among the points of `grid`, cell by cell; the partial sums (N doubles)
-// are added in a fixed order, so the result is the same for any thread count.
-template <std::size_t N, class Body>
-std::array<double, N> for_each_particle(const NeighbourGrid& grid, const PerAxis<const double*>& r,
-                                        Body&& body) {
+// The points of a second grid (the ghosts) that a pass visits beside the fluid;
+// its grid must have the same cell layout as the fluid's.
+struct OtherPoints {
+  const NeighbourGrid* grid = nullptr;
+  PerAxis<const double*> r{};
+};
+
+// Calls body(i, fluid_neighbours, ghost_neighbours, partial) for every point i of
+// `grid`, cell by cell, with its neighbours among the points of `grid` and of
+// `ghosts`; `partial` holds `slots` doubles, and the partial sums are added in a fixed
+// order, so the result is the same for any thread count.
+template <class Body>
+std::vector<double> for_each_particle(const NeighbourGrid& grid, const PerAxis<const double*>& r,
+                                      const OtherPoints& ghosts, std::size_t slots, Body&& body) {
   const std::ptrdiff_t cells = static_cast<std::ptrdiff_t>(grid.cell_count());
   const double support2 = grid.support() * grid.support();
-  return deterministic_sum<N>(
-      cells, [&](std::ptrdiff_t begin, std::ptrdiff_t end, std::array<double, N>& partial) {
-        CellBlock block;
-        NeighbourList list;
+  return deterministic_sum(
+      cells, slots,
+      [&](std::ptrdiff_t begin, std::ptrdiff_t end, double* partial) {
+        CellBlock block, ghost_block;
+        NeighbourList list, ghost_list;
         for (std::ptrdiff_t c = begin; c < end; ++c) {
           const auto [first, last] = grid.cell_range(static_cast<int>(c));
           if (first == last)
             continue;
           block.gather(grid, static_cast<int>(c), r);
+          if (ghosts.grid)
+            ghost_block.gather(*ghosts.grid, static_cast<int>(c), ghosts.r);
           for (std::int32_t k = first; k < last; ++k) {
             const std::int32_t i = grid.sorted()[k];
             block.neighbours_of(r[0][i], r[1][i], support2, list);
-            body(i, list, partial);
+            ghost_block.neighbours_of(r[0][i], r[1][i], support2, ghost_list);
+            body(i, list, ghost_list, partial);
           }
         }
-      });
+      },
+      64);
 }
 
 } // namespace dsph

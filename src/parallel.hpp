@@ -19,23 +19,20 @@ template <class Body> void parallel_for(std::ptrdiff_t n, Body&& body) {
 }
 
 // Loop over [0, n) in chunks of fixed size; `body(begin, end, partial)` adds the
-// chunk's contributions to `partial` (N doubles). The chunk partials are then added
-// in chunk order, so the result is bitwise the same for any thread count.
-template <std::size_t N, class Body>
-std::array<double, N> deterministic_sum(std::ptrdiff_t n, Body&& body) {
-  constexpr std::ptrdiff_t chunk = 1024;
+// chunk's contributions to `partial` (`slots` doubles, zeroed). The chunk partials are
+// then added in chunk order, so the result is bitwise the same for any thread count.
+template <class Body>
+std::vector<double> deterministic_sum(std::ptrdiff_t n, std::size_t slots, Body&& body,
+                                      std::ptrdiff_t chunk = 1024) {
   const std::ptrdiff_t chunks = (n + chunk - 1) / chunk;
-  std::vector<std::array<double, N>> partial(static_cast<std::size_t>(chunks));
+  std::vector<double> partial(static_cast<std::size_t>(chunks) * slots, 0.0);
 #pragma omp parallel for schedule(dynamic, 4)
-  for (std::ptrdiff_t c = 0; c < chunks; ++c) {
-    std::array<double, N>& p = partial[static_cast<std::size_t>(c)];
-    p.fill(0.0);
-    body(c * chunk, std::min(n, (c + 1) * chunk), p);
-  }
-  std::array<double, N> total{};
-  for (const auto& p : partial)
-    for (std::size_t k = 0; k < N; ++k)
-      total[k] += p[k];
+  for (std::ptrdiff_t c = 0; c < chunks; ++c)
+    body(c * chunk, std::min(n, (c + 1) * chunk), partial.data() + c * slots);
+  std::vector<double> total(slots, 0.0);
+  for (std::ptrdiff_t c = 0; c < chunks; ++c)
+    for (std::size_t k = 0; k < slots; ++k)
+      total[k] += partial[c * slots + k];
   return total;
 }
 

@@ -22,9 +22,21 @@ SchemeParameters make_scheme(const Case& c) {
   return s;
 }
 
-Simulation::Simulation(const Case& c, FluidParticles particles)
-    : case_(c), scheme_(make_scheme(c)), time_step_(choose_time_step(c)), layout_(particles.size()),
-      grid_(c.domain, scheme_.kernel.support()) {
+namespace {
+
+// Open axes of the grids reach past the walls by the ghost layers (2h) and a margin.
+double grid_pad(const Case& c) {
+  return 2.0 * c.h() + 2.0 * c.resolution.dx;
+}
+
+} // namespace
+
+Simulation::Simulation(const Case& c, FluidParticles particles, std::vector<Solid> solids)
+    : case_(c), scheme_(make_scheme(c)), viscous_(c.scheme.viscous_extension),
+      solids_(std::move(solids)), ghost_grid_(c.domain, scheme_.kernel.support(), grid_pad(c)),
+      time_step_(choose_time_step(c)), layout_(particles.size()),
+      grid_(c.domain, scheme_.kernel.support(), grid_pad(c)) {
+  ghosts_.layout(solids_, c.fluid.rho0 * c.resolution.dx * c.resolution.dx);
   const std::size_t n = particles.size();
   y_.assign(layout_.size(), 0.0);
   StateView<double> y(layout_, y_.data());
@@ -49,17 +61,36 @@ void Simulation::evaluate(double t, const std::vector<double>& y_flat,
   fields_.update_position(case_.domain, y.r, n);
   grid_.build({fields_.position[0].data(), fields_.position[1].data()}, n);
   fields_.update_pressure_and_volume(scheme_, y.rho, mass_.data(), n);
-  compute_density_gradient(scheme_, grid_, y.rho, n, fields_);
-  const StagePowers powers = compute_fluid_rhs(scheme_, grid_, y, mass_.data(), n, fields_, dydt);
+  OtherPoints ghost_points;
+  if (ghosts_.size() > 0) {
+    std::vector<RigidState> states(solids_.size());
+    for (std::size_t s = 0; s < solids_.size(); ++s)
+      states[s] = rigid_state(solids_[s].motion, t);
+    ghosts_.place(solids_, states, case_.domain);
+    ghost_points.r = {ghosts_.position[0].data(), ghosts_.position[1].data()};
+    ghost_grid_.build(ghost_points.r, ghosts_.size());
+    ghost_points.grid = &ghost_grid_;
+    const ExtensionCounts counts = extend_to_ghosts(scheme_, viscous_, grid_, y, fields_, ghosts_);
+    extension_counts_.shepard += counts.shepard;
+    extension_counts_.empty += counts.empty;
+  }
+  compute_density_gradient(scheme_, grid_, y.rho, fields_, ghost_points, ghosts_);
+  StagePowers powers = compute_fluid_rhs(scheme_, grid_, y, mass_.data(), fields_, ghost_points,
+                                         ghosts_, solids_.size(), dydt);
 
-  last_powers_ = powers;
+  last_powers_ = std::move(powers);
+  const StagePowers& p = last_powers_;
   ++stages_evaluated_;
-  const double scale = powers.scale();
-  if (scale > 0.0)
+  const double scale = p.scale();
+  if (scale > 0.0) {
     max_identity_residual_ =
-        std::max(max_identity_residual_, std::abs(powers.identity_residual()) / scale);
+        std::max(max_identity_residual_, std::abs(p.identity_residual()) / scale);
+    max_eq17_residual_ = std::max(max_eq17_residual_, std::abs(p.boundary.eq17_residual()) / scale);
+  }
   if (stage == 0 && sample_this_step_)
-    sampled_row_ = make_row(t, y_flat, powers);
+    sampled_row_ = make_row(t, y_flat, p);
+  if (stage_observer_)
+    stage_observer_(t, p);
 }
 
 LedgerRow Simulation::make_row(double t, const std::vector<double>& y_flat,
@@ -71,9 +102,13 @@ LedgerRow Simulation::make_row(double t, const std::vector<double>& y_flat,
   row.powers = p;
   row.Q_V = y[Integral::Q_V];
   row.Q_delta = y[Integral::Q_delta];
+  row.W_bf = y[Integral::W_bf];
+  row.W_s = y[Integral::W_s];
+  row.dW = y[Integral::dW];
   row.identity_residual = p.identity_residual();
-  row.balance_residual = row.energies.E_M() + row.energies.E_C + row.Q_V + row.Q_delta -
-                         (initial_.E_M() + initial_.E_C);
+  // eq. (21): E_M + E_C + Q_V - W_bf + (Q_delta - dW) = E_M0 + E_C0.
+  row.balance_residual = row.energies.E_M() + row.energies.E_C + row.Q_V - row.W_bf +
+                         (row.Q_delta - row.dW) - (initial_.E_M() + initial_.E_C);
   return row;
 }
 
@@ -88,6 +123,47 @@ StagePowers Simulation::derivative(std::vector<double>& dydt) {
   dydt.resize(y_.size());
   evaluate(t_, y_, dydt, 0);
   return last_powers_;
+}
+
+std::vector<std::string> Simulation::solid_names() const {
+  std::vector<std::string> names;
+  for (const Solid& s : solids_)
+    names.push_back(s.name);
+  return names;
+}
+
+std::vector<RigidState> Simulation::solid_states() const {
+  std::vector<RigidState> states;
+  for (const Solid& s : solids_)
+    states.push_back(rigid_state(s.motion, t_));
+  return states;
+}
+
+Simulation::Penetration Simulation::particles_inside_bodies() const {
+  const StateView<const double> y = state();
+  const std::vector<RigidState> states = solid_states();
+  Penetration inside;
+  for (std::size_t s = 0; s < solids_.size(); ++s) {
+    const Solid& solid = solids_[s];
+    if (solid.is_walls())
+      continue;
+    // Bounding circle of the outline about the reference point, to skip most particles.
+    double radius2 = 0.0;
+    for (const Vec& v : solid.outline)
+      radius2 = std::max(radius2, v.squaredNorm());
+    const Vec centre = solid.reference_point + states[s].position;
+    for (std::size_t i = 0; i < layout_.fluid(); ++i) {
+      Vec x(y.r[0][i], y.r[1][i]);
+      for (int a = 0; a < dim; ++a)
+        x[a] = centre[a] + case_.domain.displacement(a, case_.domain.wrap(a, x[a]),
+                                                     case_.domain.wrap(a, centre[a]));
+      if ((x - centre).squaredNorm() <= radius2 && inside_outline(solid, states[s], x)) {
+        ++inside.count;
+        inside.max_depth = std::max(inside.max_depth, distance_to_outline(solid, states[s], x));
+      }
+    }
+  }
+  return inside;
 }
 
 std::size_t Simulation::memory_bytes() const {

@@ -4,14 +4,18 @@
 
 #include "case.hpp"
 #include "fluid_fields.hpp"
+#include "ghost_extension.hpp"
+#include "ghost_particles.hpp"
 #include "initial_conditions.hpp"
 #include "ledger.hpp"
 #include "neighbour_grid.hpp"
 #include "runge_kutta.hpp"
 #include "scheme.hpp"
+#include "solid.hpp"
 #include "state.hpp"
 #include "time_step.hpp"
 
+#include <functional>
 #include <stdexcept>
 #include <vector>
 
@@ -27,7 +31,8 @@ SchemeParameters make_scheme(const Case& c);
 
 class Simulation {
 public:
-  Simulation(const Case& c, FluidParticles particles);
+  // solids: the bodies with their motion, then the walls (geometry/ lays out ghosts).
+  Simulation(const Case& c, FluidParticles particles, std::vector<Solid> solids = {});
 
   // Advances one step of dt. With sample_ledger, the row at the step's start time is
   // kept (from stage 0's powers) and can be read with sampled_row().
@@ -46,6 +51,21 @@ public:
   std::size_t fluid_count() const { return layout_.fluid(); }
   const Case& case_data() const { return case_; }
   const SchemeParameters& scheme() const { return scheme_; }
+  const std::vector<Solid>& solids() const { return solids_; }
+  const GhostParticles& ghosts() const { return ghosts_; }
+  std::vector<std::string> solid_names() const;
+  // Rigid state of each solid at the current time.
+  std::vector<RigidState> solid_states() const;
+  // Interpolations at mirror nodes that fell back to Shepard, or found no fluid, over
+  // every stage so far.
+  const ExtensionCounts& extension_counts() const { return extension_counts_; }
+  // Fluid particles now inside a body outline (counted, not removed), and the
+  // deepest of them below the surface [m].
+  struct Penetration {
+    std::size_t count = 0;
+    double max_depth = 0.0;
+  };
+  Penetration particles_inside_bodies() const;
 
   StateView<const double> state() const { return {layout_, y_.data()}; }
   const std::vector<double>& mass() const { return mass_; }
@@ -58,13 +78,24 @@ public:
 
   // Largest |identity residual| / scale over every stage evaluated so far.
   double max_relative_identity_residual() const { return max_identity_residual_; }
+  // Largest |Ps - Pbf - dP| / scale over every stage (eq. 17).
+  double max_relative_eq17_residual() const { return max_eq17_residual_; }
   // Powers of the last evaluated stage, for tests that check every stage.
   const StagePowers& last_stage_powers() const { return last_powers_; }
+  // Called with the powers of every Runge-Kutta stage as it is evaluated.
+  void set_stage_observer(std::function<void(double t, const StagePowers&)> observer) {
+    stage_observer_ = std::move(observer);
+  }
   long stages_evaluated() const { return stages_evaluated_; }
 
 private:
   Case case_;
   SchemeParameters scheme_;
+  ViscousExtension viscous_;
+  std::vector<Solid> solids_;
+  GhostParticles ghosts_;
+  NeighbourGrid ghost_grid_;
+  ExtensionCounts extension_counts_;
   TimeStep time_step_;
   StateLayout layout_;
   std::vector<double> y_;
@@ -80,7 +111,9 @@ private:
   bool sample_this_step_ = false;
   LedgerRow sampled_row_;
   StagePowers last_powers_;
+  std::function<void(double, const StagePowers&)> stage_observer_;
   double max_identity_residual_ = 0.0;
+  double max_eq17_residual_ = 0.0;
   long stages_evaluated_ = 0;
 
   void evaluate(double t, const std::vector<double>& y, std::vector<double>& dydt, int stage);

@@ -7,7 +7,8 @@ add_executable(core_tests
   test_kernel.cpp
   test_neighbour_grid.cpp
   test_pair_terms.cpp
-  test_fluid_ledger.cpp)
+  test_fluid_ledger.cpp
+  test_body_motion.cpp)
 target_link_libraries(core_tests PRIVATE deltasph_core Catch2::Catch2)
 catch_discover_tests(core_tests TEST_PREFIX "core: ")
 
@@ -16,6 +17,16 @@ if(NOT DELTASPH_SANITIZE)
   add_executable(physics_tests main.cpp test_taylor_green.cpp)
   target_link_libraries(physics_tests PRIVATE deltasph_core Catch2::Catch2)
   catch_discover_tests(physics_tests TEST_PREFIX "physics: " PROPERTIES TIMEOUT 1200)
+endif()
+
+# Boundary physics: ghosts from geometry/, so not in the core-only build.
+if(NOT DELTASPH_SANITIZE AND NOT DELTASPH_CORE_ONLY)
+  add_executable(boundary_tests main.cpp test_boundaries.cpp test_cylinder_case.cpp
+                                test_ledger_boundaries.cpp)
+  target_link_libraries(boundary_tests PRIVATE deltasph_io deltasph_geometry deltasph_core
+                                               Catch2::Catch2)
+  target_compile_definitions(boundary_tests PRIVATE DELTASPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  catch_discover_tests(boundary_tests TEST_PREFIX "boundary: " PROPERTIES TIMEOUT 1200)
 endif()
 
 if(NOT DELTASPH_CORE_ONLY)

@@ -124,7 +124,7 @@ TEST_CASE("The renormalised gradient of a linear field is exact, boundary partic
   fields.update_position(c.domain, {p.r[0].data(), p.r[1].data()}, n);
   grid.build({fields.position[0].data(), fields.position[1].data()}, n);
   fields.update_pressure_and_volume(scheme, p.rho.data(), p.mass.data(), n);
-  compute_density_gradient(scheme, grid, p.rho.data(), n, fields);
+  compute_density_gradient(scheme, grid, p.rho.data(), fields, OtherPoints{}, GhostParticles{});
   double worst = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     const Vec g(fields.density_gradient[0][i], fields.density_gradient[1][i]);

@@ -3,6 +3,7 @@
 #include "commands.hpp"
 
 #include "case_file.hpp"
+#include "geometry/case_scene.hpp"
 #include "geometry/scene.hpp"
 #include "time_step.hpp"
 
@@ -16,19 +17,10 @@ namespace {
 constexpr double reference_updates_per_s = 2.0e6;
 } // namespace
 
-geometry::Scene build_scene(const Case& c) {
-  geometry::SceneSpec spec;
-  spec.domain = c.domain;
-  spec.dx = c.resolution.dx;
-  spec.h = c.h();
-  spec.bodies = c.bodies;
-  return geometry::build_scene(spec);
-}
-
 int check_command(const Options& options) {
   const io::LoadedCase loaded = io::load_case(*options.case_path, options.overrides);
   const Case& c = loaded.data;
-  const geometry::Scene scene = build_scene(c);
+  const geometry::Scene scene = geometry::build_scene(c);
   const TimeStep ts = choose_time_step(c);
   std::size_t ghosts = 0;
   for (const geometry::Solid& s : scene.solids)

@@ -12,6 +12,7 @@ exact energy ledger.
 Usage:
   deltasph run [CASE.toml] [--out DIR] [--set KEY=VALUE]... [--threads N]
   deltasph check CASE.toml [--set KEY=VALUE]...
+  deltasph convergence CASE.toml --resolutions 20,40,80 [--out DIR] [--set ...]
   deltasph --help | --version
 
 Commands:
@@ -20,6 +21,11 @@ Commands:
           case.toml (resolved, units stated), ledger.csv, summary.json.
   check   validate the case, print particle counts, the time step and an
           estimate of the run's cost, and exit.
+  convergence
+          run the case at each D/dx, one after the other (DIR/D_over_dx_N),
+          and write DIR/convergence.csv (default DIR out/convergence): time
+          means and maxima of |dP_V|, |dP_P|, |dP_C|, |dP_P + dP_C|, dW at the
+          end, and the observed order between successive resolutions.
 
 Options:
   --out DIR          output folder
@@ -59,6 +65,25 @@ Options parse_command_line(int argc, char** argv) {
       o.out_dir = value(a);
     } else if (a == "--set") {
       o.overrides.push_back(value(a));
+    } else if (a == "--resolutions") {
+      const std::string v = value(a);
+      std::size_t start = 0;
+      while (start <= v.size()) {
+        const std::size_t comma = std::min(v.find(',', start), v.size());
+        const std::string item = v.substr(start, comma - start);
+        std::size_t used = 0;
+        double r = 0;
+        try {
+          r = std::stod(item, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used != item.size() || !(r > 0))
+          throw std::invalid_argument("--resolutions needs positive numbers like 20,40,80, got '" +
+                                      v + "'");
+        o.resolutions.push_back(r);
+        start = comma + 1;
+      }
     } else if (a == "--threads") {
       const std::string v = value(a);
       try {
@@ -72,8 +97,8 @@ Options parse_command_line(int argc, char** argv) {
     } else if (!a.empty() && a[0] == '-') {
       throw std::invalid_argument("unknown option " + a + " (try deltasph --help)");
     } else if (o.command.empty()) {
-      if (a != "run" && a != "check")
-        throw std::invalid_argument("unknown command '" + a + "' (known: run, check)");
+      if (a != "run" && a != "check" && a != "convergence")
+        throw std::invalid_argument("unknown command '" + a + "' (known: run, check, convergence)");
       o.command = a;
     } else if (!o.case_path) {
       o.case_path = a;
@@ -83,8 +108,10 @@ Options parse_command_line(int argc, char** argv) {
   }
   if (o.command.empty())
     throw std::invalid_argument("no command given (try deltasph --help)");
-  if (o.command == "check" && !o.case_path)
-    throw std::invalid_argument("check needs a CASE.toml");
+  if ((o.command == "check" || o.command == "convergence") && !o.case_path)
+    throw std::invalid_argument(o.command + " needs a CASE.toml");
+  if (o.command == "convergence" && o.resolutions.size() < 2)
+    throw std::invalid_argument("convergence needs --resolutions with at least two D/dx");
   return o;
 }
 

@@ -12,7 +12,8 @@ struct Options {
   std::optional<std::string> case_path;
   std::optional<std::string> out_dir;
   std::vector<std::string> overrides;
-  int threads = 0; // 0: all cores
+  int threads = 0;                 // 0: all cores
+  std::vector<double> resolutions; // convergence: D/dx values
 };
 
 // Throws std::invalid_argument with a message for a bad command line.

@@ -28,4 +28,12 @@ expect_status("check builds a polygon body and the walls" 0 "solid wing .* body 
 expect_status("check builds an STL body" 0 "solid prism .* ghosts" ${app} check ${cases}/square_prism.toml)
 expect_status("a self-intersecting polygon exits 1 naming the file" 1 "bowtie.poly.*intersect" ${app} check ${CMAKE_CURRENT_SOURCE_DIR}/data/bowtie.toml)
 expect_status("a body outside the tank exits 1" 1 "not inside the tank" ${app} check ${cases}/square_prism.toml --set body[0].center=[0.2,2])
-expect_status("run refuses solids until the boundary issue" 1 "cannot be run yet" ${app} run ${cases}/naca0012.toml --out ${work}/naca)
+
+# The convergence study in miniature: two resolutions of the moving cylinder over the
+# start, each in its own folder, and convergence.csv with a finite observed order.
+add_test(NAME "app: convergence runs each resolution and writes the observed orders"
+         COMMAND sh -c "\"$0\" convergence \"$1\" --resolutions 8,16 --set time.end=1.5 --out \"$2\" &&
+                        test -f \"$2/D_over_dx_8/ledger.csv\" && test -f \"$2/D_over_dx_16/ledger.csv\" &&
+                        awk -F, 'NR==3 { for (k = 4; k <= 13; k += 3) if ($k !~ /^-?[0-9]/) exit 1; ok = 1 } END { exit !ok }' \"$2/convergence.csv\" &&
+                        cat \"$2/convergence.csv\""
+                 ${app} ${cases}/cylinder.toml ${work}/convergence)

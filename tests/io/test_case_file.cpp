@@ -102,19 +102,19 @@ angle_deg = 30
 )";
   const LoadedCase c = load_case_text(text, "dir/test.toml", "dir");
   REQUIRE(c.data.bodies.size() == 2);
-  CHECK(c.data.bodies[0].name == "cyl");
-  CHECK(c.data.bodies[0].radius == 0.1);
-  CHECK(c.data.bodies[1].name == "body1");
+  CHECK(c.data.bodies[0].shape.name == "cyl");
+  CHECK(c.data.bodies[0].shape.radius == 0.1);
+  CHECK(c.data.bodies[1].shape.name == "body1");
   const std::string absolute = std::filesystem::absolute("dir/shapes/square.poly").string();
-  CHECK(c.data.bodies[1].file == absolute);
-  CHECK(c.data.bodies[1].angle_deg == 30.0);
-  CHECK(c.data.bodies[1].scale == 1.0);
+  CHECK(c.data.bodies[1].shape.file == absolute);
+  CHECK(c.data.bodies[1].shape.angle_deg == 30.0);
+  CHECK(c.data.bodies[1].shape.scale == 1.0);
   CHECK(c.resolved_toml.find("[[body]]") != std::string::npos);
   const LoadedCase again = load_case_text(c.resolved_toml, "resolved.toml", ".");
-  CHECK(again.data.bodies[1].file == absolute);
-  CHECK(again.data.bodies[0].center == c.data.bodies[0].center);
+  CHECK(again.data.bodies[1].shape.file == absolute);
+  CHECK(again.data.bodies[0].shape.center == c.data.bodies[0].shape.center);
   const LoadedCase moved = load_case_text(text, "dir/test.toml", "dir", {"body[0].radius=0.2"});
-  CHECK(moved.data.bodies[0].radius == 0.2);
+  CHECK(moved.data.bodies[0].shape.radius == 0.2);
   refused(std::string(minimal) + "[[body]]\nshape = \"circle\"\ncenter = [0.5, 0.5]\nradus = 1\n",
           "key 'body[0].radus': unknown key");
   refused(std::string(minimal) + "[[body]]\nshape = \"blob\"\ncenter = [0.5, 0.5]\n",
@@ -123,6 +123,27 @@ angle_deg = 30
           "key 'body[0].radius': missing");
   refused(std::string(minimal) + "[body]\nshape = \"circle\"\n", "[[body]] tables");
   refused(minimal, "the case has no body[3]", {"body[3].radius=1"});
+}
+
+TEST_CASE("Viscous extensions and motion laws are chosen by name from their tables") {
+  CHECK(load(minimal).data.scheme.viscous_extension == ViscousExtension::u0m);
+  CHECK(load(minimal, {"scheme.viscous_extension=noslip_mirror"}).data.scheme.viscous_extension ==
+        ViscousExtension::noslip_mirror);
+  refused(minimal, "known: u0m, noslip_mirror, normal_kept", {"scheme.viscous_extension=slip"});
+  const std::string body = std::string(minimal) +
+                           "[[body]]\nshape = \"circle\"\ncenter = [0.5, 0.5]\nradius = 0.1\n"
+                           "[body.motion]\nlaw = \"ramp_brake\"\nvelocity = [1.0, 0.0]\n"
+                           "t_brake_start = 2.0\nt_stop = 3.0\n";
+  const LoadedCase c = load(body);
+  CHECK(c.data.bodies[0].motion.law == MotionLawKind::ramp_brake);
+  CHECK(c.data.bodies[0].motion.t_stop == 3.0);
+  CHECK(c.resolved_toml.find("[body.motion]") != std::string::npos);
+  CHECK(load(c.resolved_toml).data.bodies[0].motion.t_brake_start == 2.0);
+  refused(body, "known: fixed, ramp, ramp_brake, erf, table", {"body[0].motion.law=jump"});
+  refused(body, "t_stop", {"body[0].motion.t_stop=1.0"});
+  const LoadedCase erf = load(body, {"body[0].motion.law=erf"});
+  CHECK(erf.data.bodies[0].motion.sigma == Approx(0.2));
+  CHECK(erf.data.bodies[0].motion.t0 == Approx(0.2 * std::sqrt(std::log(1000.0))));
 }
 
 TEST_CASE("A missing case file is refused with its name") {

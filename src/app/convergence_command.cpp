@@ -1,0 +1,99 @@
+// `deltasph convergence`: the case at several resolutions D/dx, one after the other,
+// and the observed convergence of the extra power terms of eq. (18).
+#include "commands.hpp"
+
+#include "csv_table.hpp"
+#include "parallel.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace dsph::app {
+
+namespace {
+
+// Time means and maxima of |dP_V|, |dP_P|, |dP_C|, |dP_P + dP_C| over the ledger rows.
+struct ExtraTerms {
+  double mean[4] = {0, 0, 0, 0};
+  double max[4] = {0, 0, 0, 0};
+  double dW_end = 0.0;
+};
+
+ExtraTerms measure(const std::vector<LedgerRow>& rows) {
+  ExtraTerms e;
+  // Trapezoidal time mean over the samples (they need not be evenly spaced).
+  double duration = 0.0;
+  auto terms = [](const LedgerRow& r) {
+    const BoundaryPowers& b = r.powers.boundary;
+    return std::array<double, 4>{std::abs(b.dP_V), std::abs(b.dP_P), std::abs(b.dP_C),
+                                 std::abs(b.dP_P + b.dP_C)};
+  };
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const auto v = terms(rows[k]);
+    for (int q = 0; q < 4; ++q)
+      e.max[q] = std::max(e.max[q], v[q]);
+    if (k == 0)
+      continue;
+    const double dt = rows[k].t - rows[k - 1].t;
+    const auto u = terms(rows[k - 1]);
+    for (int q = 0; q < 4; ++q)
+      e.mean[q] += 0.5 * (u[q] + v[q]) * dt;
+    duration += dt;
+  }
+  for (int q = 0; q < 4; ++q)
+    e.mean[q] = duration > 0 ? e.mean[q] / duration : 0.0;
+  if (!rows.empty())
+    e.dW_end = rows.back().dW;
+  return e;
+}
+
+} // namespace
+
+int convergence_command(const Options& options) {
+  if (options.threads > 0)
+    set_thread_count(options.threads);
+  const std::filesystem::path out = options.out_dir ? *options.out_dir : "out/convergence";
+  std::filesystem::create_directories(out);
+  std::vector<ExtraTerms> measured;
+  for (const double resolution : options.resolutions) {
+    std::vector<std::string> overrides = options.overrides;
+    overrides.push_back("resolution.D_over_dx=" + std::to_string(resolution));
+    const io::LoadedCase loaded = io::load_case(*options.case_path, overrides);
+    char name[32];
+    std::snprintf(name, sizeof name, "D_over_dx_%g", resolution);
+    std::fprintf(stderr, "deltasph convergence: D/dx = %g\n", resolution);
+    const RunOutcome run = run_case(loaded, out / name);
+    if (run.status != 0)
+      return run.status;
+    measured.push_back(measure(run.rows));
+  }
+  const char* terms[4] = {"dP_V", "dP_P", "dP_C", "dP_P+dP_C"};
+  std::vector<std::string> columns = {"D_over_dx"};
+  for (const char* t : terms) {
+    columns.push_back(std::string("mean|") + t + "|");
+    columns.push_back(std::string("max|") + t + "|");
+    columns.push_back(std::string("order_mean|") + t + "|");
+  }
+  columns.push_back("dW_end");
+  io::CsvTable table(out / "convergence.csv", columns);
+  for (std::size_t k = 0; k < measured.size(); ++k) {
+    std::vector<double> row = {options.resolutions[k]};
+    for (int q = 0; q < 4; ++q) {
+      row.push_back(measured[k].mean[q]);
+      row.push_back(measured[k].max[q]);
+      // Observed order against the previous (coarser) resolution; NaN for the first.
+      double order = std::nan("");
+      if (k > 0 && measured[k].mean[q] > 0 && measured[k - 1].mean[q] > 0)
+        order = std::log(measured[k - 1].mean[q] / measured[k].mean[q]) /
+                std::log(options.resolutions[k] / options.resolutions[k - 1]);
+      row.push_back(order);
+    }
+    row.push_back(measured[k].dW_end);
+    table.append(row);
+  }
+  table.flush();
+  std::fprintf(stderr, "deltasph convergence: %s\n", (out / "convergence.csv").string().c_str());
+  return 0;
+}
+
+} // namespace dsph::app

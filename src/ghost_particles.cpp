@@ -1,0 +1,62 @@
+// Layout and rigid placement of the ghost particles.
+#include "ghost_particles.hpp"
+
+#include "parallel.hpp"
+
+namespace dsph {
+
+void GhostParticles::layout(const std::vector<Solid>& solids, double ghost_mass) {
+  mass = ghost_mass;
+  std::size_t n = 0;
+  for (const Solid& s : solids)
+    n += s.ghost_position.size();
+  solid.clear();
+  solid.reserve(n);
+  for (int a = 0; a < dim; ++a) {
+    for (auto* v : {&body_position[a], &body_normal[a], &body_mirror[a], &body_surface[a]}) {
+      v->clear();
+      v->reserve(n);
+    }
+  }
+  mirror_distance.clear();
+  for (std::size_t k = 0; k < solids.size(); ++k) {
+    const Solid& s = solids[k];
+    for (std::size_t g = 0; g < s.ghost_position.size(); ++g) {
+      solid.push_back(static_cast<std::int32_t>(k));
+      for (int a = 0; a < dim; ++a) {
+        body_position[a].push_back(s.ghost_position[g][a]);
+        body_normal[a].push_back(s.normal[g][a]);
+        body_mirror[a].push_back(s.mirror_node[g][a]);
+        body_surface[a].push_back(s.surface_point[g][a]);
+      }
+      mirror_distance.push_back((s.mirror_node[g] - s.ghost_position[g]).dot(s.normal[g]));
+    }
+  }
+  for (int a = 0; a < dim; ++a)
+    for (auto* v : {&position[a], &mirror[a], &normal[a], &u_B[a], &u_C[a], &u_V[a]})
+      v->assign(n, 0.0);
+  for (auto* v : {&surface_acceleration, &pressure, &density, &volume})
+    v->assign(n, 0.0);
+}
+
+void GhostParticles::place(const std::vector<Solid>& solids, const std::vector<RigidState>& states,
+                           const Domain& domain) {
+  parallel_for(static_cast<std::ptrdiff_t>(size()), [&](std::ptrdiff_t g) {
+    const RigidState& st = states[solid[g]];
+    const Vec origin = solids[solid[g]].reference_point + st.position;
+    const Vec offset = rotate(st.angle, Vec(body_position[0][g], body_position[1][g]));
+    const Vec m = origin + rotate(st.angle, Vec(body_mirror[0][g], body_mirror[1][g]));
+    const Vec n = rotate(st.angle, Vec(body_normal[0][g], body_normal[1][g]));
+    const Vec surface = rotate(st.angle, Vec(body_surface[0][g], body_surface[1][g]));
+    const Vec u = point_velocity(st, offset);
+    surface_acceleration[g] = point_acceleration(st, surface).dot(n);
+    for (int a = 0; a < dim; ++a) {
+      position[a][g] = domain.wrap(a, origin[a] + offset[a]);
+      mirror[a][g] = domain.wrap(a, m[a]);
+      normal[a][g] = n[a];
+      u_B[a][g] = u[a];
+    }
+  });
+}
+
+} // namespace dsph

@@ -1,0 +1,38 @@
+// The fixed ghost particles of every solid as one structure of arrays: their body-
+// frame layout, and at each stage their world positions and extended fields.
+#pragma once
+
+#include "body_motion.hpp"
+#include "dimension.hpp"
+#include "domain.hpp"
+#include "solid.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace dsph {
+
+struct GhostParticles {
+  // Fixed: the solid of each ghost, and the body-frame layout.
+  std::vector<std::int32_t> solid;
+  PerAxis<std::vector<double>> body_position, body_normal, body_mirror, body_surface;
+  std::vector<double> mirror_distance; // (r* - r_g) . n = twice the depth below the surface
+  double mass = 0.0;                   // rho0 dx^2, as a fluid particle of the lattice
+
+  // At the current stage, in the world (positions wrapped into periodic axes).
+  PerAxis<std::vector<double>> position, mirror, normal;
+  PerAxis<std::vector<double>> u_B;         // rigid-body velocity at the ghost, u_Bj
+  std::vector<double> surface_acceleration; // a_B . n at the surface point (eq. 3)
+  // Extended fields (section II-A): p_g (eq. 4), rho_g from the state equation,
+  // V_g = m / rho_g, u_g^C for continuity and u_g^V for the viscous term.
+  std::vector<double> pressure, density, volume;
+  PerAxis<std::vector<double>> u_C, u_V;
+
+  std::size_t size() const { return solid.size(); }
+  void layout(const std::vector<Solid>& solids, double ghost_mass);
+  // Carries every ghost rigidly with its solid's state at the stage time.
+  void place(const std::vector<Solid>& solids, const std::vector<RigidState>& states,
+             const Domain& domain);
+};
+
+} // namespace dsph

@@ -1,0 +1,42 @@
+// Point-in-outline by the winding number, in the body frame.
+#include "solid.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace dsph {
+
+bool inside_outline(const Solid& s, const RigidState& state, const Vec& x) {
+  if (s.outline.size() < 3)
+    return false;
+  const Vec p = rotate(-state.angle, x - s.reference_point - state.position);
+  int winding = 0;
+  const std::size_t n = s.outline.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec& a = s.outline[k];
+    const Vec& b = s.outline[(k + 1) % n];
+    const double cross = (b[0] - a[0]) * (p[1] - a[1]) - (p[0] - a[0]) * (b[1] - a[1]);
+    if (a[1] <= p[1]) {
+      if (b[1] > p[1] && cross > 0)
+        ++winding;
+    } else if (b[1] <= p[1] && cross < 0) {
+      --winding;
+    }
+  }
+  return winding != 0;
+}
+
+double distance_to_outline(const Solid& s, const RigidState& state, const Vec& x) {
+  const Vec p = rotate(-state.angle, x - s.reference_point - state.position);
+  double best = std::numeric_limits<double>::infinity();
+  const std::size_t n = s.outline.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec& a = s.outline[k];
+    const Vec ab = s.outline[(k + 1) % n] - a;
+    const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+    best = std::min(best, (p - a - t * ab).norm());
+  }
+  return best;
+}
+
+} // namespace dsph

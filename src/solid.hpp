@@ -1,0 +1,29 @@
+// A solid as the core sees it: a body with a prescribed motion, or the tank walls,
+// with its fixed ghost particles in the body frame (geometry/ lays them out).
+#pragma once
+
+#include "body_motion.hpp"
+#include "dimension.hpp"
+
+#include <string>
+#include <vector>
+
+namespace dsph {
+
+struct Solid {
+  std::string name;                  // body name, or "walls"
+  Vec reference_point = Vec::Zero(); // c(0) [m]
+  MotionLaw motion;                  // walls: fixed
+  std::vector<Vec> outline;          // body frame, CCW (empty for walls)
+  // Fixed ghosts in the body frame (world at t = 0 minus reference_point):
+  // position r_g, nearest surface point r_s, unit normal n into the fluid, mirror r*.
+  std::vector<Vec> ghost_position, surface_point, normal, mirror_node;
+  bool is_walls() const { return outline.empty(); }
+};
+
+// Whether the world point x lies inside the solid's outline at the given rigid state.
+bool inside_outline(const Solid& s, const RigidState& state, const Vec& x);
+// Distance from the world point x to the solid's outline at the given rigid state.
+double distance_to_outline(const Solid& s, const RigidState& state, const Vec& x);
+
+} // namespace dsph

@@ -1,0 +1,56 @@
+// The ghost velocity of the viscous term, u_g^V (section II-A and III-C), chosen by
+// name in a case file from the one table below.
+#pragma once
+
+#include "dimension.hpp"
+
+#include <string>
+#include <vector>
+
+namespace dsph {
+
+enum class ViscousExtension {
+  u0m,           // u_g^V = u_B, the body's velocity at the ghost (section III-C)
+  noslip_mirror, // tangential relative velocity reversed, normal kept
+  normal_kept,   // normal component of u* unaltered, tangential set to the body's (II-A)
+};
+
+struct ViscousExtensionName {
+  ViscousExtension value;
+  const char* name;
+};
+
+inline const std::vector<ViscousExtensionName>& viscous_extensions() {
+  static const std::vector<ViscousExtensionName> table = {
+      {ViscousExtension::u0m, "u0m"},
+      {ViscousExtension::noslip_mirror, "noslip_mirror"},
+      {ViscousExtension::normal_kept, "normal_kept"},
+  };
+  return table;
+}
+
+// u_g^V from the interpolated velocity u* at the mirror node, the body velocity u_B at
+// the ghost and the unit normal n (into the fluid).
+inline Vec viscous_ghost_velocity(ViscousExtension e, const Vec& u_star, const Vec& u_B,
+                                  const Vec& n) {
+  const Vec relative = u_star - u_B;
+  const Vec normal = relative.dot(n) * n;
+  switch (e) {
+  case ViscousExtension::u0m:
+    return u_B;
+  case ViscousExtension::noslip_mirror:
+    return u_B + normal - (relative - normal);
+  case ViscousExtension::normal_kept:
+    return u_B + normal;
+  }
+  return u_B;
+}
+
+// u_g^C for the continuity equation: the normal component of u* - u_B mirrored, the
+// tangential one unaltered (De Leffe et al. 2011).
+inline Vec continuity_ghost_velocity(const Vec& u_star, const Vec& u_B, const Vec& n) {
+  const Vec relative = u_star - u_B;
+  return u_B + relative - 2.0 * relative.dot(n) * n;
+}
+
+} // namespace dsph

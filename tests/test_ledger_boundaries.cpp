@@ -1,0 +1,144 @@
+// The energy ledger with solids (eq. 13-21): identities to round-off at every stage
+// for each viscous extension, signs the paper proves, per-solid columns adding up,
+// and the integrated balance converging like dt^4.
+#include "geometry/case_scene.hpp"
+#include "initial_conditions.hpp"
+#include "simulation.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+using namespace dsph;
+
+namespace {
+
+// A closed tank with gravity and an ellipse that accelerates, cruises and turns.
+Case moving_body_case(ViscousExtension e) {
+  Case c;
+  c.domain = Domain{{0.0, 0.0}, {3.0, 1.5}, {false, false}};
+  c.resolution.dx = 0.05;
+  c.fluid.nu = 0.01;
+  c.fluid.c0 = 10.0;
+  c.fluid.p_background = 1.0;
+  c.fluid.gravity = Vec(0.0, -1.0);
+  c.initial.flow = InitialFlow::hydrostatic;
+  c.scheme.viscous_extension = e;
+  Case::Body b;
+  b.shape.name = "ellipse";
+  b.shape.shape = "ellipse";
+  b.shape.center = Vec(1.0, 0.75);
+  b.shape.semi_axes = Vec(0.3, 0.12);
+  b.shape.angle_deg = 20.0;
+  b.motion.law = MotionLawKind::ramp;
+  b.motion.velocity = Vec(1.0, 0.1);
+  b.motion.omega = 0.8;
+  b.motion.t_ramp = 0.1;
+  c.bodies = {b};
+  return c;
+}
+
+Simulation make_simulation(const Case& c) {
+  const geometry::Scene scene = geometry::build_scene(c);
+  return Simulation(c, initial_particles(c, scene.fluid), geometry::make_solids(c, scene));
+}
+
+} // namespace
+
+TEST_CASE("Ledger identities hold to 1e-10 at every stage for each viscous extension") {
+  for (const ViscousExtensionName& e : viscous_extensions()) {
+    INFO("viscous extension " << e.name);
+    Simulation sim = make_simulation(moving_body_case(e.value));
+    long stages = 0, positive_delta = 0, dPV_positive = 0;
+    double worst_split = 0.0, largest_delta = 0.0;
+    double Q_V = 0.0;
+    sim.set_stage_observer([&](double, const StagePowers& p) {
+      ++stages;
+      CHECK(p.P_V <= 0.0);
+      if (p.P_delta > 0.0) {
+        ++positive_delta;
+        largest_delta = std::max(largest_delta, p.P_delta / std::abs(p.P_V));
+      }
+      if (p.boundary.dP_V > 0.0)
+        ++dPV_positive;
+      // Per-solid columns add up to the totals.
+      BoundaryPowers sum;
+      for (const BoundaryPowers& b : p.solid)
+        sum += b;
+      worst_split = std::max({worst_split, std::abs(sum.Ps() - p.boundary.Ps()),
+                              std::abs(sum.dP_V - p.boundary.dP_V)});
+    });
+    for (int s = 0; s < 12; ++s) {
+      sim.step(true);
+      CHECK(sim.sampled_row().Q_V >= Q_V); // Q_V never decreases
+      Q_V = sim.sampled_row().Q_V;
+    }
+    CHECK(stages == 48);
+    CHECK(sim.max_relative_identity_residual() < 1e-10);
+    CHECK(sim.max_relative_eq17_residual() < 1e-10);
+    CHECK(worst_split < 1e-12);
+    if (e.value == ViscousExtension::u0m)
+      CHECK(dPV_positive == 0); // section III-C: dP_V <= 0 with u0m
+    WARN(e.name << ": P_delta > 0 at " << positive_delta << " of " << stages << " stages, at most "
+                << largest_delta << " |P_V|; dP_V > 0 at " << dPV_positive << " stages");
+  }
+}
+
+TEST_CASE("Balance residual of the moving cylinder falls like dt^4 when the cfl halves") {
+  double residual[2];
+  for (int k = 0; k < 2; ++k) {
+    Case c;
+    c.domain = Domain{{0.0, 0.0}, {5.0, 2.5}, {false, false}};
+    c.resolution.dx = 0.1;
+    c.fluid.nu = 0.005;
+    c.fluid.c0 = 10.0;
+    c.fluid.p_background = 2.0;
+    c.scheme.cfl = k == 0 ? 1.0 : 0.5;
+    c.time.end = 0.5;
+    Case::Body b;
+    b.shape.name = "cylinder";
+    b.shape.shape = "circle";
+    b.shape.center = Vec(1.5, 1.25);
+    b.shape.radius = 0.5;
+    b.motion.law = MotionLawKind::ramp;
+    b.motion.velocity = Vec(1.0, 0.0);
+    b.motion.t_ramp = 0.5;
+    c.bodies = {b};
+    Simulation sim = make_simulation(c);
+    while (sim.step_index() < sim.time_step().steps)
+      sim.step();
+    const LedgerRow row = sim.current_row();
+    const double largest = std::max({std::abs(row.energies.E_M()), std::abs(row.energies.E_C),
+                                     std::abs(row.Q_V), std::abs(row.W_bf), std::abs(row.W_s)});
+    residual[k] = std::abs(row.balance_residual) / largest;
+  }
+  WARN("relative balance residual " << residual[0] << " at cfl 1, " << residual[1]
+                                    << " at cfl 0.5: ratio " << residual[0] / residual[1]);
+  CHECK(residual[0] / residual[1] >= 8.0);
+}
+
+TEST_CASE("Inviscid periodic box with delta = 0: E_M + E_C constant up to O(dt^4)") {
+  double drift[2];
+  for (int k = 0; k < 2; ++k) {
+    Case c;
+    c.domain = Domain{{0.0, 0.0}, {1.0, 1.0}, {true, true}};
+    c.resolution.dx = 1.0 / 32;
+    c.fluid.nu = 0.0;
+    c.fluid.c0 = 10.0;
+    c.scheme.delta = 0.0;
+    c.scheme.cfl = k == 0 ? 1.0 : 0.5;
+    c.time.end = 0.2;
+    c.initial.flow = InitialFlow::taylor_green;
+    Simulation sim = make_simulation(c);
+    const double E0 = sim.initial_energies().E_M() + sim.initial_energies().E_C;
+    while (sim.step_index() < sim.time_step().steps)
+      sim.step();
+    const LedgerRow row = sim.current_row();
+    CHECK(row.Q_V == 0.0);
+    CHECK(row.Q_delta == 0.0);
+    drift[k] = std::abs(row.energies.E_M() + row.energies.E_C - E0) / E0;
+  }
+  WARN("inviscid energy drift " << drift[0] << " at cfl 1, " << drift[1] << " at cfl 0.5");
+  CHECK(drift[0] < 1e-5);
+  CHECK(drift[0] / drift[1] >= 8.0);
+}
