@@ -56,8 +56,9 @@ std::vector<double> for_each_particle(const NeighbourGrid& grid, const PerAxis<c
   return deterministic_sum(
       cells, slots,
       [&](std::ptrdiff_t begin, std::ptrdiff_t end, double* partial) {
-        CellBlock block, ghost_block;
-        NeighbourList list, ghost_list;
+        // Kept per thread between chunks and passes: no allocation in a step once warm.
+        thread_local CellBlock block, ghost_block;
+        thread_local NeighbourList list, ghost_list;
         for (std::ptrdiff_t c = begin; c < end; ++c) {
           const auto [first, last] = grid.cell_range(static_cast<int>(c));
           if (first == last)

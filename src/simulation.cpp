@@ -63,10 +63,10 @@ void Simulation::evaluate(double t, const std::vector<double>& y_flat,
   fields_.update_pressure_and_volume(scheme_, y.rho, mass_.data(), n);
   OtherPoints ghost_points;
   if (ghosts_.size() > 0) {
-    std::vector<RigidState> states(solids_.size());
+    states_.resize(solids_.size());
     for (std::size_t s = 0; s < solids_.size(); ++s)
-      states[s] = rigid_state(solids_[s].motion, t);
-    ghosts_.place(solids_, states, case_.domain);
+      states_[s] = rigid_state(solids_[s].motion, t);
+    ghosts_.place(solids_, states_, case_.domain);
     ghost_points.r = {ghosts_.position[0].data(), ghosts_.position[1].data()};
     ghost_grid_.build(ghost_points.r, ghosts_.size());
     ghost_points.grid = &ghost_grid_;
@@ -204,10 +204,10 @@ void Simulation::sort_by_cell() {
   for (std::size_t k = StateLayout::particle_blocks * n; k < y_.size(); ++k)
     scratch_[k] = y_[k];
   y_.swap(scratch_);
-  std::vector<double> m(n);
+  sorted_mass_.resize(n);
   for (std::size_t k = 0; k < n; ++k)
-    m[k] = mass_[order[k]];
-  mass_.swap(m);
+    sorted_mass_[k] = mass_[order[k]];
+  mass_.swap(sorted_mass_);
 }
 
 void Simulation::step(bool sample_ledger) {

@@ -101,6 +101,8 @@ private:
   std::vector<double> y_;
   std::vector<double> mass_;
   std::vector<double> scratch_;
+  std::vector<double> sorted_mass_;
+  std::vector<RigidState> states_; // of each solid at the stage being evaluated
   FluidFields fields_;
   NeighbourGrid grid_;
   RungeKutta4 rk_;
