@@ -2,7 +2,7 @@
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
-set(DEFAULT_CASE_FILE ${PROJECT_SOURCE_DIR}/cases/taylor_green.toml)
+set(DEFAULT_CASE_FILE ${PROJECT_SOURCE_DIR}/cases/cylinder.toml)
 file(READ ${DEFAULT_CASE_FILE} DEFAULT_CASE_TEXT)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${DEFAULT_CASE_FILE})
 configure_file(default_case.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_case.hpp @ONLY)

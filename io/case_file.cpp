@@ -303,7 +303,7 @@ LoadedCase load_case(const std::filesystem::path& path, const std::vector<std::s
 }
 
 LoadedCase load_default_case(const std::vector<std::string>& overrides) {
-  return load_case_text(default_case_toml, "built-in default case (cases/taylor_green.toml)", ".",
+  return load_case_text(default_case_toml, "built-in default case (cases/cylinder.toml)", ".",
                         overrides);
 }
 

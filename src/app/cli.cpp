@@ -17,8 +17,9 @@ Usage:
 
 Commands:
   run     advance the case to time.end; with no CASE, runs the built-in default
-          case (Taylor-Green vortex). Writes into DIR (default out/<case name>):
-          case.toml (resolved, units stated), ledger.csv, summary.json.
+          case, the paper's moving cylinder (cases/cylinder.toml, D/dx = 20, about
+          6 minutes on 2 cores). Writes into DIR (default out/<case name>):
+          case.toml (resolved, units stated), ledger.csv, forces.csv, summary.json.
   check   validate the case, print particle counts, the time step and an
           estimate of the run's cost, and exit.
   convergence

@@ -153,6 +153,8 @@ TEST_CASE("A missing case file is refused with its name") {
 
 TEST_CASE("The built-in default case loads") {
   const LoadedCase c = load_default_case();
-  CHECK(c.data.name == "taylor_green");
-  CHECK(c.data.initial.flow == InitialFlow::taylor_green);
+  CHECK(c.data.name == "cylinder");
+  REQUIRE(c.data.bodies.size() == 1);
+  CHECK(c.data.bodies[0].motion.law == MotionLawKind::ramp);
+  CHECK(c.data.fluid.nu == Approx(1.0 / 200)); // Re = 200
 }
