@@ -15,7 +15,8 @@ add_library(deltasph_core
   runge_kutta.cpp
   simulation.cpp
   solid.cpp
-  time_step.cpp)
+  time_step.cpp
+  vorticity.cpp)
 target_include_directories(deltasph_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(deltasph_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 target_compile_definitions(deltasph_core PUBLIC DELTASPH_VERSION="${PROJECT_VERSION}")

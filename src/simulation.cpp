@@ -61,7 +61,8 @@ void Simulation::evaluate(double t, const std::vector<double>& y_flat,
   fields_.update_position(case_.domain, y.r, n);
   grid_.build({fields_.position[0].data(), fields_.position[1].data()}, n);
   fields_.update_pressure_and_volume(scheme_, y.rho, mass_.data(), n);
-  OtherPoints ghost_points;
+  OtherPoints& ghost_points = ghost_points_;
+  ghost_points = OtherPoints{};
   if (ghosts_.size() > 0) {
     states_.resize(solids_.size());
     for (std::size_t s = 0; s < solids_.size(); ++s)
@@ -117,6 +118,15 @@ LedgerRow Simulation::current_row() {
   evaluate(t_, y_, scratch_, 0);
   sample_this_step_ = false;
   return sampled_row_;
+}
+
+const OutputFields& Simulation::output_fields() {
+  const bool sampled = sample_this_step_;
+  sample_this_step_ = false;
+  evaluate(t_, y_, scratch_, 0);
+  sample_this_step_ = sampled;
+  compute_output_fields(scheme_.kernel, grid_, state(), fields_, ghost_points_, ghosts_, output_);
+  return output_;
 }
 
 StagePowers Simulation::derivative(std::vector<double>& dydt) {

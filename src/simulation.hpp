@@ -14,6 +14,7 @@
 #include "solid.hpp"
 #include "state.hpp"
 #include "time_step.hpp"
+#include "vorticity.hpp"
 
 #include <functional>
 #include <stdexcept>
@@ -71,6 +72,11 @@ public:
   const std::vector<double>& mass() const { return mass_; }
   Energies initial_energies() const { return initial_; }
 
+  // Vorticity and neighbour counts at the current state (one extra evaluation of the
+  // stage, then one pass); the fields and ghosts are then those of the current state.
+  const OutputFields& output_fields();
+  const FluidFields& fluid_fields() const { return fields_; }
+
   // Bytes held by the simulation's particle arrays (state, RK4 buffers, fields, grid).
   std::size_t memory_bytes() const;
   // Number of (i, j) fluid pairs within the kernel support at the current state.
@@ -103,6 +109,8 @@ private:
   std::vector<double> scratch_;
   std::vector<double> sorted_mass_;
   std::vector<RigidState> states_; // of each solid at the stage being evaluated
+  OtherPoints ghost_points_;       // the ghost grid of the last evaluated stage
+  OutputFields output_;
   FluidFields fields_;
   NeighbourGrid grid_;
   RungeKutta4 rk_;

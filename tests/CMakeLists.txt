@@ -8,7 +8,8 @@ add_executable(core_tests
   test_neighbour_grid.cpp
   test_pair_terms.cpp
   test_fluid_ledger.cpp
-  test_body_motion.cpp)
+  test_body_motion.cpp
+  test_vorticity.cpp)
 target_link_libraries(core_tests PRIVATE deltasph_core Catch2::Catch2)
 catch_discover_tests(core_tests TEST_PREFIX "core: ")
 

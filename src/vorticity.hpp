@@ -1,0 +1,25 @@
+// Output fields that the step itself does not need: the SPH vorticity (curl of the
+// velocity, ghosts entering with u_g^V) and the neighbour count of each fluid particle.
+#pragma once
+
+#include "fluid_fields.hpp"
+#include "ghost_particles.hpp"
+#include "neighbour_loop.hpp"
+#include "state.hpp"
+
+#include <vector>
+
+namespace dsph {
+
+struct OutputFields {
+  std::vector<double> vorticity; // [1/s]
+  std::vector<int> neighbours;   // fluid and ghost neighbours within the support
+};
+
+// omega_i = sum_j V_j [(v_j - v_i) dW/dx - (u_j - u_i) dW/dy] with grad_i W_ij.
+void compute_output_fields(const WendlandC2& kernel, const NeighbourGrid& grid,
+                           const StateView<const double>& y, const FluidFields& fields,
+                           const OtherPoints& ghost_points, const GhostParticles& ghosts,
+                           OutputFields& out);
+
+} // namespace dsph
