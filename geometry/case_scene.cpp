@@ -26,6 +26,8 @@ std::vector<dsph::Solid> make_solids(const Case& c, const Scene& scene) {
       for (const Vec& v : g.outline)
         s.outline.push_back(v - g.reference_point);
     }
+    s.node_position = g.node_position;
+    s.node_normal = g.node_normal;
     s.ghost_position = g.ghost_position;
     s.surface_point = g.surface_point;
     s.normal = g.normal;

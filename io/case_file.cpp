@@ -248,6 +248,9 @@ Case read_case(CaseReader& in, const std::filesystem::path& directory) {
   if (every < 1)
     in.fail("time.ledger_every_steps", "must be at least 1");
   c.time.ledger_every_steps = static_cast<int>(every);
+  c.time.vtu_every = in.has("time.vtu_every") ? in.real("time.vtu_every") : c.time.end / 20.0;
+  if (!(c.time.vtu_every >= 0.0))
+    in.fail("time.vtu_every", "must not be negative");
   c.initial.flow = initial_flow(in);
   c.initial.velocity = in.vec2("initial.velocity");
   c.scheme.viscous_extension = viscous_extension(in);

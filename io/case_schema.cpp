@@ -32,6 +32,8 @@ const std::vector<KeySpec>& case_schema() {
        "ghost velocity of the viscous term: u0m, noslip_mirror or normal_kept"},
       {"time.end", T::real, nullptr, "s", "end time (required)"},
       {"time.ledger_every_steps", T::integer, "10", "steps", "ledger sample interval"},
+      {"time.vtu_every", T::real, nullptr, "s",
+       "interval of particles.pvd and body.pvd frames (default end / 20; 0: none)"},
       {"initial.flow", T::text, "\"rest\"", "", "initial flow: rest, taylor_green or hydrostatic"},
       {"initial.velocity", T::vec2, "[0.0, 0.0]", "m/s", "uniform velocity added to the flow"},
       // [[body]]: one table per solid body.

@@ -78,6 +78,8 @@ std::string resolved_case_text(const toml::table& table, const Case& c, const st
       value = shortest(c.fluid.c0);
     else if (path == "resolution.dx")
       value = shortest(c.resolution.dx);
+    else if (path == "time.vtu_every")
+      value = shortest(c.time.vtu_every);
     else
       value = format_value(*table.at_path(path).node());
     write_key(out, k, path.substr(dot + 1), value);

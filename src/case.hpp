@@ -51,6 +51,7 @@ struct Case {
   struct Time {
     double end = 1.0;            // [s]
     int ledger_every_steps = 10; // ledger sample interval [steps]
+    double vtu_every = 0.0;      // particle and body frames [s]; 0: none
   } time;
 
   struct Initial {

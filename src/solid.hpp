@@ -11,10 +11,11 @@
 namespace dsph {
 
 struct Solid {
-  std::string name;                  // body name, or "walls"
-  Vec reference_point = Vec::Zero(); // c(0) [m]
-  MotionLaw motion;                  // walls: fixed
-  std::vector<Vec> outline;          // body frame, CCW (empty for walls)
+  std::string name;                            // body name, or "walls"
+  Vec reference_point = Vec::Zero();           // c(0) [m]
+  MotionLaw motion;                            // walls: fixed
+  std::vector<Vec> outline;                    // body frame, CCW (empty for walls)
+  std::vector<Vec> node_position, node_normal; // body nodes in the body frame
   // Fixed ghosts in the body frame (world at t = 0 minus reference_point):
   // position r_g, nearest surface point r_s, unit normal n into the fluid, mirror r*.
   std::vector<Vec> ghost_position, surface_point, normal, mirror_node;

@@ -1,4 +1,4 @@
 # The `deltasph` command.
 add_executable(deltasph main.cpp cli.cpp progress.cpp run_command.cpp check_command.cpp
-                        convergence_command.cpp)
+                        convergence_command.cpp output_frames.cpp)
 target_link_libraries(deltasph PRIVATE deltasph_io deltasph_geometry deltasph_core)

@@ -8,14 +8,17 @@
 #include "geometry/case_scene.hpp"
 #include "initial_conditions.hpp"
 #include "input_error.hpp"
+#include "output_frames.hpp"
 #include "parallel.hpp"
 #include "progress.hpp"
 #include "simulation.hpp"
 #include "summary.hpp"
+#include "vtk_series.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 namespace dsph::app {
 
@@ -92,6 +95,28 @@ RunOutcome run_case(const io::LoadedCase& loaded, const std::filesystem::path& o
 
   io::CsvTable ledger(out / "ledger.csv", ledger_columns(sim.solid_names()));
   io::CsvTable forces(out / "forces.csv", force_columns(sim));
+  io::VtkSeries particles(out, "particles");
+  std::optional<io::VtkSeries> bodies;
+  if (!c.bodies.empty())
+    bodies.emplace(out, "body");
+  long frames_written = 0;
+  double last_frame_time = -1.0;
+  // Frames at the first step on or after each multiple of time.vtu_every, and at the end.
+  auto write_frames = [&](bool last) {
+    if (c.time.vtu_every <= 0.0 || sim.time() == last_frame_time)
+      return;
+    const double due = frames_written * c.time.vtu_every;
+    if (!last && sim.time() < due - 1e-9 * ts.dt)
+      return;
+    particles.write(particle_frame(sim));
+    if (bodies)
+      bodies->write(outline_frame(sim));
+    ++frames_written;
+    last_frame_time = sim.time();
+    while (frames_written * c.time.vtu_every <= sim.time() + 1e-9 * ts.dt)
+      ++frames_written; // a step longer than vtu_every writes once
+  };
+  write_frames(false);
   io::RunSummary summary;
   summary.case_name = c.name;
   summary.fluid_particles = sim.fluid_count();
@@ -120,10 +145,13 @@ RunOutcome run_case(const io::LoadedCase& loaded, const std::filesystem::path& o
       sim.step(sample);
       if (sample)
         record(sim.sampled_row());
+      if (sim.step_index() < ts.steps)
+        write_frames(false);
       progress.update(sim.step_index(), sim.time());
     }
     const LedgerRow last = sim.current_row();
     record(last);
+    write_frames(true);
     summary.status = "finished";
     summary.final_relative_balance_residual = relative_balance(last, sim.initial_energies());
     progress.finish(sim.step_index(), sim.time());

@@ -37,3 +37,12 @@ add_test(NAME "app: convergence runs each resolution and writes the observed ord
                         awk -F, 'NR==3 { for (k = 4; k <= 13; k += 3) if ($k !~ /^-?[0-9]/) exit 1; ok = 1 } END { exit !ok }' \"$2/convergence.csv\" &&
                         cat \"$2/convergence.csv\""
                  ${app} ${cases}/cylinder.toml ${work}/convergence)
+
+# A run writes particles.pvd and body.pvd listing every .vtu it wrote, at time.vtu_every.
+add_test(NAME "app: run writes ParaView series of particles and bodies"
+         COMMAND sh -c "\"$0\" run \"$1\" --set resolution.D_over_dx=8 --set time.end=0.2 --set time.vtu_every=0.1 --out \"$2\" &&
+                        test $(grep -c '<DataSet' \"$2/particles.pvd\") -eq 3 &&
+                        test $(ls \"$2/particles\" | grep -c '^particles_00000[0-2].vtu$') -eq 3 &&
+                        test $(grep -c '<DataSet' \"$2/body.pvd\") -eq 3 &&
+                        grep -q 'timestep=\"0.2\"' \"$2/particles.pvd\""
+                 ${app} ${cases}/cylinder.toml ${work}/series)

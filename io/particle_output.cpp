@@ -1,0 +1,261 @@
+// Builds VTK unstructured grids from particle and outline frames and writes them with
+// VTK's own XML writer; see particle_output.hpp. The only file that touches VTK types.
+#include "particle_output.hpp"
+
+#include "atomic_file.hpp"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkCellType.h>
+#include <vtkCommand.h>
+#include <vtkDoubleArray.h>
+#include <vtkErrorCode.h>
+#include <vtkExecutive.h>
+#include <vtkFieldData.h>
+#include <vtkIdTypeArray.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkSmartPointer.h>
+#include <vtkStringArray.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLUnstructuredGridWriter.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <stdexcept>
+
+namespace dsph::io {
+namespace {
+
+// Keeps VTK's error text for our exception instead of letting VTK print it to stderr
+// (VTK prints only when the object has no observer for the event).
+class ErrorCatcher : public vtkCommand {
+public:
+  static ErrorCatcher* New() { return new ErrorCatcher; }
+  void Execute(vtkObject*, unsigned long, void* call_data) override {
+    if (call_data != nullptr && message.empty()) {
+      message = static_cast<const char*>(call_data);
+    }
+  }
+  // The reason only, without VTK's "ClassName (0x...): " prefix.
+  std::string reason() const {
+    const auto start = message.find("): ");
+    std::string text = start == std::string::npos ? message : message.substr(start + 3);
+    while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) {
+      text.pop_back();
+    }
+    return text;
+  }
+  std::string message;
+};
+
+template <class T> void check_length(const std::vector<T>& array, const char* name, std::size_t n) {
+  if (array.size() != n) {
+    throw std::invalid_argument("particle frame: '" + std::string(name) + "' has " +
+                                std::to_string(array.size()) + " values, expected " +
+                                std::to_string(n) + " (one per particle, like 'x')");
+  }
+}
+
+void check_frame(const ParticleFrame& f) {
+  const std::size_t n = f.x.size();
+  check_length(f.y, "y", n);
+  check_length(f.type, "type", n);
+  check_length(f.solid, "solid", n);
+  check_length(f.pressure, "pressure", n);
+  check_length(f.density, "density", n);
+  check_length(f.ux, "ux", n);
+  check_length(f.uy, "uy", n);
+  check_length(f.vorticity, "vorticity", n);
+  check_length(f.mass, "mass", n);
+  check_length(f.volume, "volume", n);
+  check_length(f.neighbours, "neighbours", n);
+  check_length(f.mirror_x, "mirror_x", n);
+  check_length(f.mirror_y, "mirror_y", n);
+  check_length(f.uB_x, "uB_x", n);
+  check_length(f.uB_y, "uB_y", n);
+}
+
+template <class Array, class T>
+vtkSmartPointer<Array> scalar_array(const char* name, const std::vector<T>& values) {
+  auto array = vtkSmartPointer<Array>::New();
+  array->SetName(name);
+  array->SetNumberOfComponents(1);
+  array->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
+  std::copy(values.begin(), values.end(), array->GetPointer(0));
+  return array;
+}
+
+// A 2D vector as VTK's 3-component vector with z = 0, which ParaView shows as arrows.
+vtkSmartPointer<vtkDoubleArray> vector_array(const char* name, const std::vector<double>& a,
+                                             const std::vector<double>& b) {
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(name);
+  array->SetNumberOfComponents(3);
+  array->SetNumberOfTuples(static_cast<vtkIdType>(a.size()));
+  double* out = array->GetPointer(0);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    out[3 * i] = a[i];
+    out[3 * i + 1] = b[i];
+    out[3 * i + 2] = 0.0;
+  }
+  return array;
+}
+
+void add_time(vtkUnstructuredGrid* grid, double time) {
+  vtkNew<vtkDoubleArray> array;
+  array->SetName("TimeValue"); // the name ParaView's readers take as the data set's time
+  array->SetNumberOfTuples(1);
+  array->SetValue(0, time);
+  grid->GetFieldData()->AddArray(array);
+}
+
+void write_grid(vtkUnstructuredGrid* grid, const std::string& path) {
+  AtomicFile file(path);
+  vtkNew<vtkXMLUnstructuredGridWriter> writer;
+  vtkNew<ErrorCatcher> errors;
+  writer->AddObserver(vtkCommand::ErrorEvent, errors);
+  // The pipeline reports the writer's failure once more, from its executive.
+  writer->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
+  writer->SetInputData(grid);
+  writer->SetFileName(file.temporary_path().c_str());
+  // Raw appended binary: no base64 pass over the data, which keeps 10⁶ particles fast.
+  writer->SetDataModeToAppended();
+  writer->EncodeAppendedDataOff();
+  // LZ4: a 10^6-particle frame in 0.3 s against 1.7-2.0 s with ZLib, for files 20 %
+  // larger; ParaView reads both.
+  writer->SetCompressorTypeToLZ4();
+  writer->SetHeaderTypeToUInt64();
+  const int written = writer->Write();
+  if (written == 0 || writer->GetErrorCode() != vtkErrorCode::NoError || !errors->message.empty()) {
+    std::string reason = errors->reason();
+    if (reason.empty()) {
+      reason = "VTK's writer failed (error code " + std::to_string(writer->GetErrorCode()) + ")";
+    }
+    throw std::runtime_error("cannot write '" + path + "': " + reason);
+  }
+  file.commit();
+}
+
+} // namespace
+
+void write_vtu(const ParticleFrame& f, const std::string& path) {
+  check_frame(f);
+  const std::size_t n = f.x.size();
+  const auto count = static_cast<vtkIdType>(n);
+
+  vtkNew<vtkDoubleArray> coordinates;
+  coordinates->SetNumberOfComponents(3);
+  coordinates->SetNumberOfTuples(count);
+  double* xyz = coordinates->GetPointer(0);
+  for (std::size_t i = 0; i < n; ++i) {
+    xyz[3 * i] = f.x[i];
+    xyz[3 * i + 1] = f.y[i];
+    xyz[3 * i + 2] = 0.0;
+  }
+  vtkNew<vtkPoints> points;
+  points->SetData(coordinates);
+
+  // One vertex cell per particle: cell i holds point i.
+  vtkNew<vtkIdTypeArray> offsets;
+  offsets->SetNumberOfTuples(count + 1);
+  vtkNew<vtkIdTypeArray> connectivity;
+  connectivity->SetNumberOfTuples(count);
+  for (vtkIdType i = 0; i < count; ++i) {
+    offsets->SetValue(i, i);
+    connectivity->SetValue(i, i);
+  }
+  offsets->SetValue(count, count);
+  vtkNew<vtkCellArray> cells;
+  cells->SetData(offsets, connectivity);
+
+  vtkNew<vtkUnstructuredGrid> grid;
+  grid->SetPoints(points);
+  grid->SetCells(VTK_VERTEX, cells);
+
+  vtkPointData* data = grid->GetPointData();
+  data->AddArray(scalar_array<vtkIntArray>("type", f.type));
+  data->AddArray(scalar_array<vtkIntArray>("solid", f.solid));
+  data->AddArray(scalar_array<vtkDoubleArray>("pressure", f.pressure));
+  data->AddArray(scalar_array<vtkDoubleArray>("density", f.density));
+  data->SetVectors(vector_array("velocity", f.ux, f.uy));
+  data->AddArray(scalar_array<vtkDoubleArray>("vorticity", f.vorticity));
+  data->AddArray(scalar_array<vtkDoubleArray>("mass", f.mass));
+  data->AddArray(scalar_array<vtkDoubleArray>("volume", f.volume));
+  data->AddArray(scalar_array<vtkIntArray>("neighbours", f.neighbours));
+  data->AddArray(vector_array("mirror_node", f.mirror_x, f.mirror_y));
+  data->AddArray(vector_array("u_B", f.uB_x, f.uB_y));
+  add_time(grid, f.time);
+
+  write_grid(grid, path);
+}
+
+void write_vtu(const OutlineFrame& f, const std::string& path) {
+  const std::size_t bodies = f.names.size();
+  if (f.nodes.size() != bodies || f.normals.size() != bodies) {
+    throw std::invalid_argument("outline frame: " + std::to_string(bodies) + " names, " +
+                                std::to_string(f.nodes.size()) + " node lists and " +
+                                std::to_string(f.normals.size()) +
+                                " normal lists; expected one of each per body");
+  }
+  std::size_t total = 0;
+  for (std::size_t b = 0; b < bodies; ++b) {
+    if (f.nodes[b].size() < 2 || f.normals[b].size() != f.nodes[b].size()) {
+      throw std::invalid_argument("outline frame: body '" + f.names[b] + "' has " +
+                                  std::to_string(f.nodes[b].size()) + " nodes and " +
+                                  std::to_string(f.normals[b].size()) +
+                                  " normals; expected at least 2 nodes, one normal each");
+    }
+    total += f.nodes[b].size();
+  }
+
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(static_cast<vtkIdType>(total));
+  vtkNew<vtkDoubleArray> normals;
+  normals->SetName("normal");
+  normals->SetNumberOfComponents(3);
+  normals->SetNumberOfTuples(static_cast<vtkIdType>(total));
+  vtkNew<vtkIntArray> point_body;
+  point_body->SetName("body");
+  point_body->SetNumberOfTuples(static_cast<vtkIdType>(total));
+  vtkNew<vtkIntArray> cell_body;
+  cell_body->SetName("body");
+  cell_body->SetNumberOfTuples(static_cast<vtkIdType>(bodies));
+  vtkNew<vtkStringArray> names;
+  names->SetName("body_names");
+  names->SetNumberOfValues(static_cast<vtkIdType>(bodies));
+  vtkNew<vtkCellArray> cells;
+
+  vtkIdType next = 0;
+  for (std::size_t b = 0; b < bodies; ++b) {
+    const vtkIdType first = next;
+    const auto& nodes = f.nodes[b];
+    cells->InsertNextCell(static_cast<vtkIdType>(nodes.size() + 1));
+    for (std::size_t k = 0; k < nodes.size(); ++k, ++next) {
+      points->SetPoint(next, nodes[k][0], nodes[k][1], 0.0);
+      normals->SetTuple3(next, f.normals[b][k][0], f.normals[b][k][1], 0.0);
+      point_body->SetValue(next, static_cast<int>(b));
+      cells->InsertCellPoint(next);
+    }
+    cells->InsertCellPoint(first); // closes the outline
+    cell_body->SetValue(static_cast<vtkIdType>(b), static_cast<int>(b));
+    names->SetValue(static_cast<vtkIdType>(b), f.names[b]);
+  }
+
+  vtkNew<vtkUnstructuredGrid> grid;
+  grid->SetPoints(points);
+  grid->SetCells(VTK_POLY_LINE, cells);
+  grid->GetPointData()->SetNormals(normals);
+  grid->GetPointData()->AddArray(point_body);
+  grid->GetCellData()->AddArray(cell_body);
+  grid->GetFieldData()->AddArray(names);
+  add_time(grid, f.time);
+
+  write_grid(grid, path);
+}
+
+} // namespace dsph::io

@@ -1,0 +1,67 @@
+// Fluid particles then ghosts, with the fields of DESIGN.md; body nodes moved rigidly.
+#include "output_frames.hpp"
+
+namespace dsph::app {
+
+io::ParticleFrame particle_frame(Simulation& sim) {
+  const OutputFields& out = sim.output_fields(); // refreshes fields and ghosts too
+  const FluidFields& f = sim.fluid_fields();
+  const GhostParticles& g = sim.ghosts();
+  const StateView<const double> y = sim.state();
+  io::ParticleFrame frame;
+  frame.time = sim.time();
+  auto add = [&frame](double x, double yy, int type, int solid, double p, double rho, double ux,
+                      double uy, double w, double m, double V, int nb, double mx, double my,
+                      double bx, double by) {
+    frame.x.push_back(x);
+    frame.y.push_back(yy);
+    frame.type.push_back(type);
+    frame.solid.push_back(solid);
+    frame.pressure.push_back(p);
+    frame.density.push_back(rho);
+    frame.ux.push_back(ux);
+    frame.uy.push_back(uy);
+    frame.vorticity.push_back(w);
+    frame.mass.push_back(m);
+    frame.volume.push_back(V);
+    frame.neighbours.push_back(nb);
+    frame.mirror_x.push_back(mx);
+    frame.mirror_y.push_back(my);
+    frame.uB_x.push_back(bx);
+    frame.uB_y.push_back(by);
+  };
+  for (std::size_t i = 0; i < sim.fluid_count(); ++i)
+    add(f.position[0][i], f.position[1][i], 0, -1, f.pressure[i], y.rho[i], y.u[0][i], y.u[1][i],
+        out.vorticity[i], sim.mass()[i], f.volume[i], out.neighbours[i], 0, 0, 0, 0);
+  // Ghosts show their viscous-term velocity u_g^V; u_B is written beside it.
+  for (std::size_t j = 0; j < g.size(); ++j)
+    add(g.position[0][j], g.position[1][j], 1, g.solid[j], g.pressure[j], g.density[j], g.u_V[0][j],
+        g.u_V[1][j], 0.0, g.mass, g.volume[j], 0, g.mirror[0][j], g.mirror[1][j], g.u_B[0][j],
+        g.u_B[1][j]);
+  return frame;
+}
+
+io::OutlineFrame outline_frame(const Simulation& sim) {
+  io::OutlineFrame frame;
+  frame.time = sim.time();
+  const std::vector<RigidState> states = sim.solid_states();
+  for (std::size_t k = 0; k < sim.solids().size(); ++k) {
+    const Solid& s = sim.solids()[k];
+    if (s.is_walls() || s.node_position.size() < 2)
+      continue;
+    frame.names.push_back(s.name);
+    std::vector<std::array<double, 2>> nodes, normals;
+    for (std::size_t n = 0; n < s.node_position.size(); ++n) {
+      const Vec x =
+          s.reference_point + states[k].position + rotate(states[k].angle, s.node_position[n]);
+      const Vec v = rotate(states[k].angle, s.node_normal[n]);
+      nodes.push_back({x[0], x[1]});
+      normals.push_back({v[0], v[1]});
+    }
+    frame.nodes.push_back(std::move(nodes));
+    frame.normals.push_back(std::move(normals));
+  }
+  return frame;
+}
+
+} // namespace dsph::app
