@@ -75,6 +75,8 @@ void check_frame(const ParticleFrame& f) {
   check_length(f.neighbours, "neighbours", n);
   check_length(f.mirror_x, "mirror_x", n);
   check_length(f.mirror_y, "mirror_y", n);
+  check_length(f.normal_x, "normal_x", n);
+  check_length(f.normal_y, "normal_y", n);
   check_length(f.uB_x, "uB_x", n);
   check_length(f.uB_y, "uB_y", n);
 }
@@ -187,6 +189,7 @@ void write_vtu(const ParticleFrame& f, const std::string& path) {
   data->AddArray(scalar_array<vtkDoubleArray>("volume", f.volume));
   data->AddArray(scalar_array<vtkIntArray>("neighbours", f.neighbours));
   data->AddArray(vector_array("mirror_node", f.mirror_x, f.mirror_y));
+  data->AddArray(vector_array("normal", f.normal_x, f.normal_y));
   data->AddArray(vector_array("u_B", f.uB_x, f.uB_y));
   add_time(grid, f.time);
 

@@ -23,9 +23,9 @@ struct ParticleFrame {
   std::vector<double> mass;      // [kg/m] (per unit depth in 2D)
   std::vector<double> volume;    // [m²]
   std::vector<int> neighbours;   // neighbour count
-  // Ghosts only (zeros for fluid): the mirror node r* [m] and the rigid-body velocity
-  // u_B at the ghost [m/s].
-  std::vector<double> mirror_x, mirror_y, uB_x, uB_y;
+  // Ghosts only (zeros for fluid): the mirror node r* [m], the unit normal n at the
+  // nearest surface point, and the rigid-body velocity u_B at the ghost [m/s].
+  std::vector<double> mirror_x, mirror_y, normal_x, normal_y, uB_x, uB_y;
 };
 
 // Body outlines at one output time: body b is the closed polyline through nodes[b]
@@ -46,7 +46,7 @@ struct OutlineFrame {
 //
 // Particles: one VTK_VERTEX cell per particle; point arrays `type`, `solid`, `pressure`,
 // `density`, `velocity` (3 components, z = 0), `vorticity`, `mass`, `volume`,
-// `neighbours`, `mirror_node` (3 comp.), `u_B` (3 comp.).
+// `neighbours`, `mirror_node` (3 comp.), `normal` (3 comp.), `u_B` (3 comp.).
 // Outlines: one closed VTK_POLY_LINE cell per body; point arrays `normal` (3 comp.) and
 // `body` (the body's index), cell array `body`, field array `body_names`.
 // Both carry the time as the one-value field array `TimeValue`, which ParaView reads.

@@ -5,7 +5,12 @@
 #include "case_file.hpp"
 #include "geometry/case_scene.hpp"
 #include "geometry/scene.hpp"
+#include "initial_conditions.hpp"
+#include "output_frames.hpp"
 #include "time_step.hpp"
+#include "vtk_series.hpp"
+
+#include <filesystem>
 
 #include <cstdio>
 
@@ -39,6 +44,16 @@ int check_command(const Options& options) {
   std::printf("  steps: %ld to t = %.6g s\n", ts.steps, c.time.end);
   std::printf("  cost: %.3g particle-stage updates, about %.0f s on 2 cores\n", updates,
               updates / reference_updates_per_s);
+  if (options.out_dir) {
+    // The initial scene for ParaView: fluid, ghosts with their mirror nodes, body nodes.
+    const std::filesystem::path out = *options.out_dir;
+    std::filesystem::create_directories(out);
+    Simulation sim(c, initial_particles(c, scene.fluid), geometry::make_solids(c, scene));
+    io::VtkSeries(out, "particles").write(particle_frame(sim));
+    if (!c.bodies.empty())
+      io::VtkSeries(out, "body").write(outline_frame(sim));
+    std::printf("  initial scene: %s\n", (out / "particles.pvd").string().c_str());
+  }
   return 0;
 }
 

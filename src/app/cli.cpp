@@ -11,7 +11,7 @@ exact energy ledger.
 
 Usage:
   deltasph run [CASE.toml] [--out DIR] [--set KEY=VALUE]... [--threads N]
-  deltasph check CASE.toml [--set KEY=VALUE]...
+  deltasph check CASE.toml [--out DIR] [--set KEY=VALUE]...
   deltasph convergence CASE.toml --resolutions 20,40,80 [--out DIR] [--set ...]
   deltasph --help | --version
 
@@ -21,7 +21,9 @@ Commands:
           6 minutes on 2 cores). Writes into DIR (default out/<case name>):
           case.toml (resolved, units stated), ledger.csv, forces.csv, summary.json.
   check   validate the case, print particle counts, the time step and an
-          estimate of the run's cost, and exit.
+          estimate of the run's cost, and exit; with --out, also write the
+          initial scene (particles.pvd with fluid and ghosts, their mirror
+          nodes and normals; body.pvd) for ParaView.
   convergence
           run the case at each D/dx, one after the other (DIR/D_over_dx_N),
           and write DIR/convergence.csv (default DIR out/convergence): time

@@ -46,3 +46,11 @@ add_test(NAME "app: run writes ParaView series of particles and bodies"
                         test $(grep -c '<DataSet' \"$2/body.pvd\") -eq 3 &&
                         grep -q 'timestep=\"0.2\"' \"$2/particles.pvd\""
                  ${app} ${cases}/cylinder.toml ${work}/series)
+
+# check --out writes the initial scene: one frame of fluid and ghosts with mirror nodes.
+add_test(NAME "app: check --out writes the initial scene for ParaView"
+         COMMAND sh -c "\"$0\" check \"$1\" --set resolution.D_over_dx=8 --out \"$2\" &&
+                        test $(grep -c '<DataSet' \"$2/particles.pvd\") -eq 1 &&
+                        grep -q 'Name=\"mirror_node\"' \"$2/particles/particles_000000.vtu\" &&
+                        test -f \"$2/body/body_000000.vtu\""
+                 ${app} ${cases}/cylinder.toml ${work}/scene)

@@ -78,6 +78,8 @@ ParticleFrame make_frame(std::size_t n_fluid, std::size_t n_ghost, double time, 
     f.neighbours.push_back(static_cast<int>(20 + i % 17));
     f.mirror_x.push_back(ghost ? uniform(random) : 0.0);
     f.mirror_y.push_back(ghost ? uniform(random) : 0.0);
+    f.normal_x.push_back(ghost ? uniform(random) : 0.0);
+    f.normal_y.push_back(ghost ? uniform(random) : 0.0);
     f.uB_x.push_back(ghost ? uniform(random) : 0.0);
     f.uB_y.push_back(ghost ? uniform(random) : 0.0);
   }
@@ -232,7 +234,7 @@ TEST_CASE("a .vtu read back with VTK's reader gives exactly the particle arrays 
   }
   CHECK(names == std::set<std::string>{"type", "solid", "pressure", "density", "velocity",
                                        "vorticity", "mass", "volume", "neighbours", "mirror_node",
-                                       "u_B"});
+                                       "normal", "u_B"});
   check_scalar(data, "type", frame.type);
   check_scalar(data, "solid", frame.solid);
   check_scalar(data, "pressure", frame.pressure);
@@ -243,6 +245,7 @@ TEST_CASE("a .vtu read back with VTK's reader gives exactly the particle arrays 
   check_scalar(data, "volume", frame.volume);
   check_scalar(data, "neighbours", frame.neighbours);
   check_vector(data, "mirror_node", frame.mirror_x, frame.mirror_y);
+  check_vector(data, "normal", frame.normal_x, frame.normal_y);
   check_vector(data, "u_B", frame.uB_x, frame.uB_y);
   CHECK(time_value(grid) == frame.time);
 
