@@ -253,6 +253,18 @@ Case read_case(CaseReader& in, const std::filesystem::path& directory) {
     in.fail("time.vtu_every", "must not be negative");
   c.initial.flow = initial_flow(in);
   c.initial.velocity = in.vec2("initial.velocity");
+  c.render.enabled = in.boolean("render.enabled");
+  const Vec size = in.vec2("render.size");
+  if (!(size[0] >= 16 && size[1] >= 16 && size[0] <= 16384 && size[1] <= 16384))
+    in.fail("render.size", "must be two pixel counts between 16 and 16384");
+  c.render.width = static_cast<int>(size[0]);
+  c.render.height = static_cast<int>(size[1]);
+  c.render.fields = in.text_list("render.fields");
+  for (const std::string& f : c.render.fields)
+    if (f != "vorticity" && f != "pressure")
+      in.fail("render.fields", "unknown picture '" + f +
+                                   "' (known: vorticity, pressure; trackers come with the "
+                                   "tracker issue)");
   c.scheme.viscous_extension = viscous_extension(in);
 
   for (int a = 0; a < dim; ++a) {

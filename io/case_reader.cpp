@@ -149,6 +149,19 @@ PerAxis<bool> CaseReader::bool_pair(const std::string& key) const {
   return {*(*a)[0].value<bool>(), *(*a)[1].value<bool>()};
 }
 
+std::vector<std::string> CaseReader::text_list(const std::string& key) const {
+  const toml::array* a = node(key).as_array();
+  if (!a)
+    fail(key, "must be " + type_name(KeyType::text_list));
+  std::vector<std::string> out;
+  for (const toml::node& e : *a) {
+    if (!e.is_string())
+      fail(key, "must be " + type_name(KeyType::text_list));
+    out.push_back(*e.value<std::string>());
+  }
+  return out;
+}
+
 std::size_t CaseReader::body_count() const {
   const toml::array* bodies = table_["body"].as_array();
   return bodies ? bodies->size() : 0;

@@ -37,6 +37,7 @@ public:
   Vec vec2(const std::string& key) const;
   std::array<Vec, 2> box(const std::string& key) const;
   PerAxis<bool> bool_pair(const std::string& key) const;
+  std::vector<std::string> text_list(const std::string& key) const;
   // Number of [[body]] tables.
   std::size_t body_count() const;
 

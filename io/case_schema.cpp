@@ -34,6 +34,9 @@ const std::vector<KeySpec>& case_schema() {
       {"time.ledger_every_steps", T::integer, "10", "steps", "ledger sample interval"},
       {"time.vtu_every", T::real, nullptr, "s",
        "interval of particles.pvd and body.pvd frames (default end / 20; 0: none)"},
+      {"render.enabled", T::boolean, "true", "", "write PNG pictures at each vtu frame"},
+      {"render.size", T::vec2, "[1600, 400]", "pixels", "picture width and height"},
+      {"render.fields", T::text_list, "[\"vorticity\"]", "", "pictures drawn: vorticity, pressure"},
       {"initial.flow", T::text, "\"rest\"", "", "initial flow: rest, taylor_green or hydrostatic"},
       {"initial.velocity", T::vec2, "[0.0, 0.0]", "m/s", "uniform velocity added to the flow"},
       // [[body]]: one table per solid body.
@@ -83,6 +86,8 @@ std::string type_name(KeyType type) {
     return "[[x0, y0], [x1, y1]]";
   case KeyType::bool_pair:
     return "an array of 2 booleans";
+  case KeyType::text_list:
+    return "an array of strings";
   }
   return "?";
 }

@@ -7,7 +7,7 @@
 
 namespace dsph::io {
 
-enum class KeyType { real, integer, boolean, text, vec2, box, bool_pair };
+enum class KeyType { real, integer, boolean, text, vec2, box, bool_pair, text_list };
 
 struct KeySpec {
   const char* path; // dotted, e.g. "fluid.nu"

@@ -54,6 +54,12 @@ struct Case {
     double vtu_every = 0.0;      // particle and body frames [s]; 0: none
   } time;
 
+  struct Render {
+    bool enabled = true;
+    int width = 1600, height = 400;                  // [pixels]
+    std::vector<std::string> fields = {"vorticity"}; // vorticity, pressure
+  } render;
+
   struct Initial {
     InitialFlow flow = InitialFlow::rest;
     Vec velocity = Vec::Zero(); // uniform velocity added to the flow [m/s]

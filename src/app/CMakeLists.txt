@@ -1,4 +1,5 @@
 # The `deltasph` command.
 add_executable(deltasph main.cpp cli.cpp progress.cpp run_command.cpp check_command.cpp
-                        convergence_command.cpp output_frames.cpp)
-target_link_libraries(deltasph PRIVATE deltasph_io deltasph_geometry deltasph_core)
+                        convergence_command.cpp output_frames.cpp pictures.cpp)
+target_link_libraries(deltasph PRIVATE deltasph_io deltasph_geometry deltasph_render deltasph_core)
+deltasph_enable_rendering(deltasph)

@@ -10,6 +10,7 @@
 #include "input_error.hpp"
 #include "output_frames.hpp"
 #include "parallel.hpp"
+#include "pictures.hpp"
 #include "progress.hpp"
 #include "simulation.hpp"
 #include "summary.hpp"
@@ -108,9 +109,13 @@ RunOutcome run_case(const io::LoadedCase& loaded, const std::filesystem::path& o
     const double due = frames_written * c.time.vtu_every;
     if (!last && sim.time() < due - 1e-9 * ts.dt)
       return;
-    particles.write(particle_frame(sim));
+    const io::ParticleFrame frame = particle_frame(sim);
+    const io::OutlineFrame outlines = outline_frame(sim);
+    particles.write(frame);
     if (bodies)
-      bodies->write(outline_frame(sim));
+      bodies->write(outlines);
+    draw_pictures(c, frame, outlines, sim.fluid_count(), out / "png",
+                  static_cast<long>(particles.frames()) - 1);
     ++frames_written;
     last_frame_time = sim.time();
     while (frames_written * c.time.vtu_every <= sim.time() + 1e-9 * ts.dt)

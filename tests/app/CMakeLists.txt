@@ -54,3 +54,10 @@ add_test(NAME "app: check --out writes the initial scene for ParaView"
                         grep -q 'Name=\"mirror_node\"' \"$2/particles/particles_000000.vtu\" &&
                         test -f \"$2/body/body_000000.vtu\""
                  ${app} ${cases}/cylinder.toml ${work}/scene)
+
+# Pictures at each frame, with no X display: png/vorticity_NNNNNN.png of render.size.
+add_test(NAME "app: run draws vorticity pictures of render.size without a display"
+         COMMAND sh -c "unset DISPLAY; \"$0\" run \"$1\" --set resolution.D_over_dx=8 --set time.end=0.1 --set time.vtu_every=0.1 --set render.size=[800,200] --out \"$2\" &&
+                        f=\"$2/png/vorticity_000001.png\" && test -f \"$f\" &&
+                        test \"$(od -An -tu1 -j16 -N8 \"$f\" | awk '{print $1*16777216+$2*65536+$3*256+$4, $5*16777216+$6*65536+$7*256+$8}')\" = '800 200'"
+                 ${app} ${cases}/cylinder.toml ${work}/pictures)

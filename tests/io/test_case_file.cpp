@@ -146,6 +146,17 @@ TEST_CASE("Viscous extensions and motion laws are chosen by name from their tabl
   CHECK(erf.data.bodies[0].motion.t0 == Approx(0.2 * std::sqrt(std::log(1000.0))));
 }
 
+TEST_CASE("Render keys: size, fields chosen from the known pictures") {
+  const LoadedCase c = load(minimal, {"render.size=[640, 160]", "render.fields=[\"pressure\"]"});
+  CHECK(c.data.render.width == 640);
+  CHECK(c.data.render.height == 160);
+  CHECK(c.data.render.fields == std::vector<std::string>{"pressure"});
+  CHECK(load(minimal).data.render.fields == std::vector<std::string>{"vorticity"});
+  refused(minimal, "known: vorticity, pressure", {"render.fields=[\"density\"]"});
+  refused(minimal, "must be an array of strings", {"render.fields=[1]"});
+  refused(minimal, "between 16 and 16384", {"render.size=[0, 10]"});
+}
+
 TEST_CASE("A missing case file is refused with its name") {
   CHECK_THROWS_WITH(load_case("/nonexistent/case.toml"),
                     Catch::Contains("/nonexistent/case.toml: cannot open"));

@@ -1,0 +1,18 @@
+// PNG pictures of a run, drawn off-screen at each particle frame: the fields listed in
+// render.fields, over the tank with the bodies filled.
+#pragma once
+
+#include "case.hpp"
+#include "particle_output.hpp"
+
+#include <filesystem>
+
+namespace dsph::app {
+
+// Writes png/<field>_NNNNNN.png for each field of c.render.fields from the first
+// `fluid` particles of the frame.
+void draw_pictures(const Case& c, const io::ParticleFrame& particles,
+                   const io::OutlineFrame& bodies, std::size_t fluid,
+                   const std::filesystem::path& png_dir, long index);
+
+} // namespace dsph::app
