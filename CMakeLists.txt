@@ -16,7 +16,10 @@ option(DELTASPH_TESTS "Build the tests" ON)
 
 add_compile_options(-Wall -Wextra)
 if(DELTASPH_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  # GCC 12 reports false -Wmaybe-uninitialized inside libstdc++'s <regex> (Catch2's main)
+  # once the sanitizers instrument it; the Release build keeps the warning.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
+                      -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
