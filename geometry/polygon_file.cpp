@@ -3,6 +3,7 @@
 #include "outline.hpp"
 
 #include "scene.hpp"
+#include "text_fields.hpp"
 
 #include <cerrno>
 #include <cmath>
@@ -12,26 +13,6 @@
 #include <sstream>
 
 namespace dsph::geometry {
-
-namespace {
-
-std::string trimmed(const std::string& s) {
-  const auto first = s.find_first_not_of(" \t\r\n");
-  if (first == std::string::npos)
-    return "";
-  const auto last = s.find_last_not_of(" \t\r\n");
-  return s.substr(first, last - first + 1);
-}
-
-// The whole token must be a number: "1.5" yes, "1.5m" or "abc" no.
-bool parse_number(const std::string& token, double& value) {
-  const char* begin = token.c_str();
-  char* end = nullptr;
-  value = std::strtod(begin, &end);
-  return end != begin && *end == '\0';
-}
-
-} // namespace
 
 std::vector<Vec> read_polygon_file(const std::string& path, const std::string& body) {
   const std::string file = "polygon file '" + path + "'";

@@ -3,6 +3,7 @@
 #include "motion_table.hpp"
 
 #include "input_error.hpp"
+#include "text_fields.hpp"
 
 #include <cerrno>
 #include <cmath>
@@ -16,14 +17,6 @@
 namespace dsph::io {
 
 namespace {
-
-std::string trimmed(const std::string& s) {
-  const auto first = s.find_first_not_of(" \t\r\n");
-  if (first == std::string::npos)
-    return "";
-  const auto last = s.find_last_not_of(" \t\r\n");
-  return s.substr(first, last - first + 1);
-}
 
 std::string number(double x) {
   char buffer[32];
@@ -47,14 +40,6 @@ bool split_fields(const std::string& text, std::vector<std::string>& fields) {
   }
   // getline drops an empty piece after a trailing comma.
   return !(has_comma && text.back() == ',');
-}
-
-// The whole field must be a number: "1.5" yes, "1.5s" or "abc" no.
-bool parse_number(const std::string& field, double& value) {
-  const char* begin = field.c_str();
-  char* end = nullptr;
-  value = std::strtod(begin, &end);
-  return end != begin && *end == '\0';
 }
 
 } // namespace
