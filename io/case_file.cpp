@@ -191,6 +191,40 @@ BodyShape read_shape(const CaseReader& in, const std::string& p,
   return b;
 }
 
+// A box [[x0, y0], [x1, y1]] with its upper corner above and right of the lower one.
+template <class Corner>
+void read_box(const CaseReader& in, const std::string& key, Corner& lo, Corner& hi) {
+  const auto box = in.box(key);
+  for (int a = 0; a < dim; ++a) {
+    lo[a] = box[0][a];
+    hi[a] = box[1][a];
+    if (!(box[1][a] > box[0][a]))
+      in.fail(key, "upper corner must lie above and right of the lower corner");
+  }
+}
+
+void read_trackers(const CaseReader& in, Case& c) {
+  c.trackers.bands = static_cast<int>(in.integer("trackers.bands"));
+  if (c.trackers.bands < 1)
+    in.fail("trackers.bands", "must be at least 1");
+  if (!in.has("trackers.region")) {
+    if (in.has("trackers.spacing"))
+      in.fail("trackers.spacing", "trackers need trackers.region as well");
+    return;
+  }
+  read_box(in, "trackers.region", c.trackers.lo, c.trackers.hi);
+  for (int a = 0; a < dim; ++a)
+    if (c.trackers.lo[a] < c.domain.lo[a] || c.trackers.hi[a] > c.domain.hi[a])
+      in.fail("trackers.region", "must lie inside domain.box");
+  c.trackers.spacing = in.has("trackers.spacing") ? in.real("trackers.spacing") : c.resolution.dx;
+  require_positive(in, "trackers.spacing", c.trackers.spacing);
+  const double count =
+      (c.trackers.hi - c.trackers.lo).prod() / (c.trackers.spacing * c.trackers.spacing);
+  if (count > 5e7)
+    in.fail("trackers.spacing",
+            "gives " + std::to_string(static_cast<long>(count)) + " trackers; at most 5e7");
+}
+
 Case read_case(CaseReader& in, const std::filesystem::path& directory) {
   Case c;
   c.name = in.text("case.name");
@@ -217,13 +251,7 @@ Case read_case(CaseReader& in, const std::filesystem::path& directory) {
   c.fluid.p_background = in.real("fluid.p_background");
   c.fluid.gravity = in.vec2("fluid.gravity");
 
-  const auto box = in.box("domain.box");
-  for (int a = 0; a < dim; ++a) {
-    c.domain.lo[a] = box[0][a];
-    c.domain.hi[a] = box[1][a];
-    if (!(box[1][a] > box[0][a]))
-      in.fail("domain.box", "upper corner must lie above and right of the lower corner");
-  }
+  read_box(in, "domain.box", c.domain.lo, c.domain.hi);
   c.domain.periodic = in.bool_pair("domain.periodic");
 
   const double dx_or_ratio = alternative(in, "resolution.dx", "resolution.D_over_dx");
@@ -261,10 +289,17 @@ Case read_case(CaseReader& in, const std::filesystem::path& directory) {
   c.render.height = static_cast<int>(size[1]);
   c.render.fields = in.text_list("render.fields");
   for (const std::string& f : c.render.fields)
-    if (f != "vorticity" && f != "pressure")
-      in.fail("render.fields", "unknown picture '" + f +
-                                   "' (known: vorticity, pressure; trackers come with the "
-                                   "tracker issue)");
+    if (f != "trackers" && f != "vorticity" && f != "pressure")
+      in.fail("render.fields",
+              "unknown picture '" + f + "' (known: trackers, vorticity, pressure)");
+  c.time.png_every = in.has("time.png_every") ? in.real("time.png_every") : c.time.vtu_every;
+  if (!(c.time.png_every >= 0.0))
+    in.fail("time.png_every", "must not be negative");
+  c.time.checkpoint_every =
+      in.has("time.checkpoint_every") ? in.real("time.checkpoint_every") : c.time.end / 4.0;
+  if (!(c.time.checkpoint_every >= 0.0))
+    in.fail("time.checkpoint_every", "must not be negative");
+  read_trackers(in, c);
   c.scheme.viscous_extension = viscous_extension(in);
 
   for (int a = 0; a < dim; ++a) {

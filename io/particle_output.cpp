@@ -142,26 +142,23 @@ void write_grid(vtkUnstructuredGrid* grid, const std::string& path) {
   file.commit();
 }
 
-} // namespace
-
-void write_vtu(const ParticleFrame& f, const std::string& path) {
-  check_frame(f);
-  const std::size_t n = f.x.size();
+// Points (x[i], y[i], 0) with one vertex cell each: cell i holds point i.
+vtkSmartPointer<vtkUnstructuredGrid> vertex_grid(const std::vector<double>& x,
+                                                 const std::vector<double>& y) {
+  const std::size_t n = x.size();
   const auto count = static_cast<vtkIdType>(n);
-
   vtkNew<vtkDoubleArray> coordinates;
   coordinates->SetNumberOfComponents(3);
   coordinates->SetNumberOfTuples(count);
   double* xyz = coordinates->GetPointer(0);
   for (std::size_t i = 0; i < n; ++i) {
-    xyz[3 * i] = f.x[i];
-    xyz[3 * i + 1] = f.y[i];
+    xyz[3 * i] = x[i];
+    xyz[3 * i + 1] = y[i];
     xyz[3 * i + 2] = 0.0;
   }
   vtkNew<vtkPoints> points;
   points->SetData(coordinates);
 
-  // One vertex cell per particle: cell i holds point i.
   vtkNew<vtkIdTypeArray> offsets;
   offsets->SetNumberOfTuples(count + 1);
   vtkNew<vtkIdTypeArray> connectivity;
@@ -174,10 +171,17 @@ void write_vtu(const ParticleFrame& f, const std::string& path) {
   vtkNew<vtkCellArray> cells;
   cells->SetData(offsets, connectivity);
 
-  vtkNew<vtkUnstructuredGrid> grid;
+  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
   grid->SetPoints(points);
   grid->SetCells(VTK_VERTEX, cells);
+  return grid;
+}
 
+} // namespace
+
+void write_vtu(const ParticleFrame& f, const std::string& path) {
+  check_frame(f);
+  vtkSmartPointer<vtkUnstructuredGrid> grid = vertex_grid(f.x, f.y);
   vtkPointData* data = grid->GetPointData();
   data->AddArray(scalar_array<vtkIntArray>("type", f.type));
   data->AddArray(scalar_array<vtkIntArray>("solid", f.solid));
@@ -193,6 +197,19 @@ void write_vtu(const ParticleFrame& f, const std::string& path) {
   data->AddArray(vector_array("u_B", f.uB_x, f.uB_y));
   add_time(grid, f.time);
 
+  write_grid(grid, path);
+}
+
+void write_vtu(const TrackerFrame& f, const std::string& path) {
+  const std::size_t n = f.x.size();
+  if (f.y.size() != n || f.band.size() != n || f.ux.size() != n || f.uy.size() != n)
+    throw std::invalid_argument("tracker frame: x, y, ux, uy and band must have one value per "
+                                "tracker");
+  vtkSmartPointer<vtkUnstructuredGrid> grid = vertex_grid(f.x, f.y);
+  vtkPointData* data = grid->GetPointData();
+  data->AddArray(scalar_array<vtkIntArray>("band", f.band));
+  data->SetVectors(vector_array("velocity", f.ux, f.uy));
+  add_time(grid, f.time);
   write_grid(grid, path);
 }
 

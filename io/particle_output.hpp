@@ -28,6 +28,15 @@ struct ParticleFrame {
   std::vector<double> mirror_x, mirror_y, normal_x, normal_y, uB_x, uB_y;
 };
 
+// Passive Lagrangian trackers at one output time, with the band each started in
+// (alternating colours in the pictures) and the interpolated velocity.
+struct TrackerFrame {
+  double time = 0;            // [s]
+  std::vector<double> x, y;   // [m], wrapped into the tank
+  std::vector<double> ux, uy; // [m/s]
+  std::vector<int> band;
+};
+
 // Body outlines at one output time: body b is the closed polyline through nodes[b]
 // (not repeating the first node at the end), with the outward normal normals[b][k] at
 // node k. names, nodes and normals have one entry per body; normals[b] has one normal
@@ -52,5 +61,7 @@ struct OutlineFrame {
 // Both carry the time as the one-value field array `TimeValue`, which ParaView reads.
 void write_vtu(const ParticleFrame& frame, const std::string& path);
 void write_vtu(const OutlineFrame& frame, const std::string& path);
+// Trackers: one VTK_VERTEX cell per tracker; point arrays `band` and `velocity` (3 comp.).
+void write_vtu(const TrackerFrame& frame, const std::string& path);
 
 } // namespace dsph::io

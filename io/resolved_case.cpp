@@ -80,9 +80,18 @@ std::string resolved_case_text(const toml::table& table, const Case& c, const st
       value = shortest(c.resolution.dx);
     else if (path == "time.vtu_every")
       value = shortest(c.time.vtu_every);
+    else if (path == "time.png_every")
+      value = shortest(c.time.png_every);
+    else if (path == "time.checkpoint_every")
+      value = shortest(c.time.checkpoint_every);
+    else if (path == "trackers.spacing" && c.trackers.enabled())
+      value = shortest(c.trackers.spacing);
+    else if (const toml::node* node = table.at_path(path).node())
+      value = format_value(*node);
+    if (value.empty()) // an optional key left out, e.g. trackers.region
+      out << "# " << path.substr(dot + 1) << " not set  # " << k.meaning << "\n";
     else
-      value = format_value(*table.at_path(path).node());
-    write_key(out, k, path.substr(dot + 1), value);
+      write_key(out, k, path.substr(dot + 1), value);
   }
   const toml::array* bodies = table["body"].as_array();
   for (std::size_t b = 0; b < c.bodies.size(); ++b) {

@@ -25,6 +25,11 @@ void write_summary(const std::filesystem::path& path, const RunSummary& s) {
                           {"mirror_nodes_without_fluid", s.mirror_nodes_without_fluid}};
   j["particles_inside_bodies"] = {{"largest_count", s.particles_inside_bodies},
                                   {"deepest_below_surface_dx", s.max_penetration_dx}};
+  j["trackers"] = {{"count", s.trackers}, {"projections", s.tracker_projections}};
+  if (s.restarted_from_step >= 0)
+    j["restarted_from_step"] = s.restarted_from_step;
+  if (!s.last_checkpoint.empty())
+    j["last_checkpoint"] = s.last_checkpoint;
   j["threads"] = s.threads;
   if (!s.message.empty())
     j["message"] = s.message;

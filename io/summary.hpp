@@ -9,7 +9,7 @@ namespace dsph::io {
 
 struct RunSummary {
   std::string case_name;
-  std::string status; // "finished", "diverged"
+  std::string status; // "finished", "diverged", "interrupted"
   std::size_t fluid_particles = 0;
   std::size_t ghost_particles = 0;
   long steps = 0;
@@ -24,6 +24,10 @@ struct RunSummary {
   long long mirror_nodes_without_fluid = 0; // no fluid particle near the mirror node
   std::size_t particles_inside_bodies = 0;  // largest count seen at a ledger sample
   double max_penetration_dx = 0.0;          // deepest of them below the surface, in dx
+  std::size_t trackers = 0;
+  long long tracker_projections = 0; // trackers moved out of a body or back into the tank
+  long restarted_from_step = -1;     // -1: not a restart
+  std::string last_checkpoint;       // empty: none written
   int threads = 1;
   std::string message;
 };

@@ -133,6 +133,10 @@ void VtkSeries::write(const OutlineFrame& frame) {
   append(frame);
 }
 
+void VtkSeries::write(const TrackerFrame& frame) {
+  append(frame);
+}
+
 void VtkSeries::write_pvd() const {
   std::ostringstream text;
   text << "<?xml version=\"1.0\"?>\n"

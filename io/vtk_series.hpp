@@ -34,6 +34,7 @@ public:
   // before, and the next write() retries the same index.
   void write(const ParticleFrame& frame);
   void write(const OutlineFrame& frame);
+  void write(const TrackerFrame& frame);
 
   // Continues a series whose first `frames_kept` files are already on disk and whose
   // times are times[0 .. frames_kept) (times may be longer, e.g. read from a .pvd that

@@ -16,6 +16,7 @@ add_library(deltasph_core
   simulation.cpp
   solid.cpp
   time_step.cpp
+  trackers.cpp
   vorticity.cpp)
 target_include_directories(deltasph_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(deltasph_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)

@@ -49,15 +49,26 @@ struct Case {
   } scheme;
 
   struct Time {
-    double end = 1.0;            // [s]
-    int ledger_every_steps = 10; // ledger sample interval [steps]
-    double vtu_every = 0.0;      // particle and body frames [s]; 0: none
+    double end = 1.0;              // [s]
+    int ledger_every_steps = 10;   // ledger sample interval [steps]
+    double vtu_every = 0.0;        // particle and body frames [s]; 0: none
+    double png_every = 0.0;        // pictures [s]; 0: none
+    double checkpoint_every = 0.0; // checkpoints [s]; 0: only at the end
   } time;
+
+  // Passive Lagrangian trackers on a lattice in [lo, hi] at `spacing`, coloured in
+  // `bands` horizontal bands by their initial height. spacing 0: no trackers.
+  struct Trackers {
+    Vec lo = Vec::Zero(), hi = Vec::Zero(); // [m]
+    double spacing = 0.0;                   // [m]
+    int bands = 10;
+    bool enabled() const { return spacing > 0.0; }
+  } trackers;
 
   struct Render {
     bool enabled = true;
-    int width = 1600, height = 400;                  // [pixels]
-    std::vector<std::string> fields = {"vorticity"}; // vorticity, pressure
+    int width = 1600, height = 400;                              // [pixels]
+    std::vector<std::string> fields = {"trackers", "vorticity"}; // trackers, vorticity, pressure
   } render;
 
   struct Initial {

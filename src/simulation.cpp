@@ -34,9 +34,13 @@ double grid_pad(const Case& c) {
 Simulation::Simulation(const Case& c, FluidParticles particles, std::vector<Solid> solids)
     : case_(c), scheme_(make_scheme(c)), viscous_(c.scheme.viscous_extension),
       solids_(std::move(solids)), ghost_grid_(c.domain, scheme_.kernel.support(), grid_pad(c)),
-      time_step_(choose_time_step(c)), layout_(particles.size()),
+      time_step_(choose_time_step(c)),
+      tracker_interpolation_(c.domain, scheme_.kernel.support(), grid_pad(c)),
       grid_(c.domain, scheme_.kernel.support(), grid_pad(c)) {
   ghosts_.layout(solids_, c.fluid.rho0 * c.resolution.dx * c.resolution.dx);
+  TrackerSeeds seeds = seed_trackers(c, solids_);
+  layout_ = StateLayout(particles.size(), seeds.size());
+  tracker_bands_ = std::move(seeds.band);
   const std::size_t n = particles.size();
   y_.assign(layout_.size(), 0.0);
   StateView<double> y(layout_, y_.data());
@@ -47,6 +51,8 @@ Simulation::Simulation(const Case& c, FluidParticles particles, std::vector<Soli
     }
     y.rho[i] = particles.rho[i];
   }
+  for (int a = 0; a < dim; ++a)
+    std::copy(seeds.r[a].begin(), seeds.r[a].end(), y.tracker[a]);
   mass_ = std::move(particles.mass);
   fields_.resize(n);
   scratch_.resize(layout_.size());
@@ -78,6 +84,11 @@ void Simulation::evaluate(double t, const std::vector<double>& y_flat,
   compute_density_gradient(scheme_, grid_, y.rho, fields_, ghost_points, ghosts_);
   StagePowers powers = compute_fluid_rhs(scheme_, grid_, y, mass_.data(), fields_, ghost_points,
                                          ghosts_, solids_.size(), dydt);
+  if (layout_.trackers() > 0)
+    tracker_interpolation_.velocity(
+        scheme_.kernel, grid_, {fields_.position[0].data(), fields_.position[1].data()},
+        {y.u[0], y.u[1]}, fields_.volume.data(), {y.tracker[0], y.tracker[1]}, layout_.trackers(),
+        {dydt.tracker[0], dydt.tracker[1]});
 
   last_powers_ = std::move(powers);
   const StagePowers& p = last_powers_;
@@ -126,7 +137,43 @@ const OutputFields& Simulation::output_fields() {
   evaluate(t_, y_, scratch_, 0);
   sample_this_step_ = sampled;
   compute_output_fields(scheme_.kernel, grid_, state(), fields_, ghost_points_, ghosts_, output_);
+  const StateView<const double> dydt(layout_, scratch_.data());
+  for (int a = 0; a < dim; ++a)
+    tracker_velocity_[a].assign(dydt.tracker[a], dydt.tracker[a] + layout_.trackers());
   return output_;
+}
+
+SimulationSnapshot Simulation::snapshot() const {
+  SimulationSnapshot s;
+  s.t = t_;
+  s.step = step_;
+  s.state = y_;
+  s.mass = mass_;
+  s.initial = initial_;
+  s.extension_counts = extension_counts_;
+  s.tracker_projections = tracker_projections_;
+  s.max_identity_residual = max_identity_residual_;
+  s.max_eq17_residual = max_eq17_residual_;
+  s.stages_evaluated = stages_evaluated_;
+  return s;
+}
+
+void Simulation::restore(const SimulationSnapshot& s) {
+  if (s.state.size() != y_.size() || s.mass.size() != mass_.size())
+    throw std::invalid_argument("the snapshot holds " + std::to_string(s.mass.size()) +
+                                " fluid particles and " + std::to_string(s.state.size()) +
+                                " state values, this case " + std::to_string(mass_.size()) +
+                                " and " + std::to_string(y_.size()));
+  t_ = s.t;
+  step_ = s.step;
+  y_ = s.state;
+  mass_ = s.mass;
+  initial_ = s.initial;
+  extension_counts_ = s.extension_counts;
+  tracker_projections_ = s.tracker_projections;
+  max_identity_residual_ = s.max_identity_residual;
+  max_eq17_residual_ = s.max_eq17_residual;
+  stages_evaluated_ = s.stages_evaluated;
 }
 
 StagePowers Simulation::derivative(std::vector<double>& dydt) {
@@ -182,7 +229,7 @@ std::size_t Simulation::memory_bytes() const {
   total += bytes(fields_.pressure) + bytes(fields_.volume);
   for (int a = 0; a < dim; ++a)
     total += bytes(fields_.position[a]) + bytes(fields_.density_gradient[a]);
-  return total + grid_.memory_bytes();
+  return total + grid_.memory_bytes() + tracker_interpolation_.memory_bytes();
 }
 
 std::size_t Simulation::pair_count() {
@@ -232,6 +279,11 @@ void Simulation::step(bool sample_ledger) {
   ++step_;
   t_ = step_ * dt; // no drift of the stage times over long runs
   check_finite();
+  if (layout_.trackers() > 0) {
+    StateView<double> y(layout_, y_.data());
+    tracker_projections_ += static_cast<long>(keep_trackers_in_fluid(
+        case_.domain, solids_, solid_states(), {y.tracker[0], y.tracker[1]}, layout_.trackers()));
+  }
 }
 
 void Simulation::check_finite() const {

@@ -14,6 +14,7 @@
 #include "solid.hpp"
 #include "state.hpp"
 #include "time_step.hpp"
+#include "trackers.hpp"
 #include "vorticity.hpp"
 
 #include <functional>
@@ -30,9 +31,25 @@ public:
 
 SchemeParameters make_scheme(const Case& c);
 
+// Everything the following steps depend on, and the counters a run reports: restoring
+// it into a Simulation of the same case continues the run bit for bit.
+struct SimulationSnapshot {
+  double t = 0.0;
+  long step = 0;
+  std::vector<double> state; // the flat Runge-Kutta state, in its current particle order
+  std::vector<double> mass;  // in the same order
+  Energies initial;
+  ExtensionCounts extension_counts;
+  long tracker_projections = 0;
+  double max_identity_residual = 0.0;
+  double max_eq17_residual = 0.0;
+  long stages_evaluated = 0;
+};
+
 class Simulation {
 public:
   // solids: the bodies with their motion, then the walls (geometry/ lays out ghosts).
+  // The trackers of c.trackers are seeded here (seed_trackers).
   Simulation(const Case& c, FluidParticles particles, std::vector<Solid> solids = {});
 
   // Advances one step of dt. With sample_ledger, the row at the step's start time is
@@ -67,6 +84,20 @@ public:
     double max_depth = 0.0;
   };
   Penetration particles_inside_bodies() const;
+
+  // Passive trackers (positions in state().tracker, unwrapped): their bands, and how
+  // many times one was moved out of a body or back into the tank.
+  std::size_t tracker_count() const { return layout_.trackers(); }
+  const std::vector<int>& tracker_bands() const { return tracker_bands_; }
+  long tracker_projections() const { return tracker_projections_; }
+
+  SimulationSnapshot snapshot() const;
+  // Throws std::invalid_argument if the snapshot's arrays do not fit this simulation's
+  // particle and tracker counts (a snapshot of another case).
+  void restore(const SimulationSnapshot& s);
+
+  // Tracker velocities at the state of the last output_fields() call.
+  const PerAxis<std::vector<double>>& tracker_velocity() const { return tracker_velocity_; }
 
   StateView<const double> state() const { return {layout_, y_.data()}; }
   const std::vector<double>& mass() const { return mass_; }
@@ -106,6 +137,10 @@ private:
   StateLayout layout_;
   std::vector<double> y_;
   std::vector<double> mass_;
+  std::vector<int> tracker_bands_;
+  PerAxis<std::vector<double>> tracker_velocity_;
+  TrackerInterpolation tracker_interpolation_;
+  long tracker_projections_ = 0;
   std::vector<double> scratch_;
   std::vector<double> sorted_mass_;
   std::vector<RigidState> states_; // of each solid at the stage being evaluated

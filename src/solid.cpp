@@ -26,17 +26,27 @@ bool inside_outline(const Solid& s, const RigidState& state, const Vec& x) {
   return winding != 0;
 }
 
-double distance_to_outline(const Solid& s, const RigidState& state, const Vec& x) {
+Vec nearest_point_on_outline(const Solid& s, const RigidState& state, const Vec& x) {
   const Vec p = rotate(-state.angle, x - s.reference_point - state.position);
   double best = std::numeric_limits<double>::infinity();
+  Vec nearest = p;
   const std::size_t n = s.outline.size();
   for (std::size_t k = 0; k < n; ++k) {
     const Vec& a = s.outline[k];
     const Vec ab = s.outline[(k + 1) % n] - a;
     const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
-    best = std::min(best, (p - a - t * ab).norm());
+    const Vec q = a + t * ab;
+    const double d2 = (p - q).squaredNorm();
+    if (d2 < best) {
+      best = d2;
+      nearest = q;
+    }
   }
-  return best;
+  return s.reference_point + state.position + rotate(state.angle, nearest);
+}
+
+double distance_to_outline(const Solid& s, const RigidState& state, const Vec& x) {
+  return (x - nearest_point_on_outline(s, state, x)).norm();
 }
 
 } // namespace dsph

@@ -24,6 +24,8 @@ struct Solid {
 
 // Whether the world point x lies inside the solid's outline at the given rigid state.
 bool inside_outline(const Solid& s, const RigidState& state, const Vec& x);
+// The point of the solid's outline nearest to the world point x, in world coordinates.
+Vec nearest_point_on_outline(const Solid& s, const RigidState& state, const Vec& x);
 // Distance from the world point x to the solid's outline at the given rigid state.
 double distance_to_outline(const Solid& s, const RigidState& state, const Vec& x);
 

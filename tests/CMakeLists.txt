@@ -9,7 +9,9 @@ add_executable(core_tests
   test_pair_terms.cpp
   test_fluid_ledger.cpp
   test_body_motion.cpp
-  test_vorticity.cpp)
+  test_vorticity.cpp
+  test_trackers.cpp
+  test_snapshot.cpp)
 target_link_libraries(core_tests PRIVATE deltasph_core Catch2::Catch2)
 catch_discover_tests(core_tests TEST_PREFIX "core: ")
 
@@ -31,7 +33,7 @@ if(NOT DELTASPH_SANITIZE AND NOT DELTASPH_CORE_ONLY)
 endif()
 
 if(NOT DELTASPH_CORE_ONLY)
-  foreach(sub io io_vtk geometry render app)
+  foreach(sub io io_vtk io_hdf5 geometry render app)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
       add_subdirectory(${sub})
     endif()

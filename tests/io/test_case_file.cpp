@@ -151,8 +151,8 @@ TEST_CASE("Render keys: size, fields chosen from the known pictures") {
   CHECK(c.data.render.width == 640);
   CHECK(c.data.render.height == 160);
   CHECK(c.data.render.fields == std::vector<std::string>{"pressure"});
-  CHECK(load(minimal).data.render.fields == std::vector<std::string>{"vorticity"});
-  refused(minimal, "known: vorticity, pressure", {"render.fields=[\"density\"]"});
+  CHECK(load(minimal).data.render.fields == std::vector<std::string>{"trackers", "vorticity"});
+  refused(minimal, "known: trackers, vorticity, pressure", {"render.fields=[\"density\"]"});
   refused(minimal, "must be an array of strings", {"render.fields=[1]"});
   refused(minimal, "between 16 and 16384", {"render.size=[0, 10]"});
 }
@@ -168,4 +168,27 @@ TEST_CASE("The built-in default case loads") {
   REQUIRE(c.data.bodies.size() == 1);
   CHECK(c.data.bodies[0].motion.law == MotionLawKind::ramp);
   CHECK(c.data.fluid.nu == Approx(1.0 / 200)); // Re = 200
+}
+
+TEST_CASE("Tracker and interval keys: defaults, resolution and refusals") {
+  const LoadedCase none = load(minimal);
+  CHECK_FALSE(none.data.trackers.enabled());
+  CHECK(none.data.time.png_every == none.data.time.vtu_every);
+  CHECK(none.data.time.checkpoint_every == Approx(none.data.time.end / 4));
+  CHECK(none.resolved_toml.find("# region not set") != std::string::npos);
+  const LoadedCase t = load(minimal, {"trackers.region=[[0.1, 0.2], [0.9, 0.6]]",
+                                      "trackers.bands=4", "time.png_every=0.5"});
+  CHECK(t.data.trackers.enabled());
+  CHECK(t.data.trackers.spacing == t.data.resolution.dx); // default: dx
+  CHECK(t.data.trackers.bands == 4);
+  CHECK(t.data.trackers.lo[1] == 0.2);
+  CHECK(t.data.time.png_every == 0.5);
+  // The resolved case reads back to the same trackers.
+  const LoadedCase again = load(t.resolved_toml);
+  CHECK(again.data.trackers.spacing == t.data.trackers.spacing);
+  CHECK(again.data.trackers.hi[0] == 0.9);
+  refused(minimal, "trackers.region", {"trackers.spacing=0.1"});
+  refused(minimal, "inside domain.box", {"trackers.region=[[-1.0, 0.0], [0.5, 0.5]]"});
+  refused(minimal, "at least 1", {"trackers.region=[[0.1, 0.1], [0.5, 0.5]]", "trackers.bands=0"});
+  refused(minimal, "must not be negative", {"time.checkpoint_every=-1.0"});
 }

@@ -266,6 +266,33 @@ TEST_CASE("an empty particle frame is a valid .vtu with no points", "[vtk]") {
   CHECK(grid->GetNumberOfCells() == 0);
 }
 
+TEST_CASE("trackers read back with their bands and velocities, in a series of their own", "[vtk]") {
+  ScratchFolder dir;
+  VtkSeries series(dir.path, "trackers");
+  TrackerFrame f;
+  f.time = 0.75;
+  for (int k = 0; k < 50; ++k) {
+    f.x.push_back(0.1 * k + 1.0 / 3.0);
+    f.y.push_back(std::sin(k));
+    f.ux.push_back(std::cos(k));
+    f.uy.push_back(-1.0 / (k + 1));
+    f.band.push_back(k % 4);
+  }
+  series.write(f);
+  CHECK(fs::exists(dir.path / "trackers.pvd"));
+  const auto grid = read_vtu(dir.path / "trackers" / "trackers_000000.vtu");
+  REQUIRE(grid->GetNumberOfPoints() == 50);
+  CHECK(grid->GetNumberOfCells() == 50);
+  CHECK(grid->GetCellType(7) == VTK_VERTEX);
+  CHECK(grid->GetPoint(7)[0] == f.x[7]);
+  CHECK(grid->GetPoint(7)[1] == f.y[7]);
+  check_scalar(grid->GetPointData(), "band", f.band);
+  check_vector(grid->GetPointData(), "velocity", f.ux, f.uy);
+  CHECK(time_value(grid) == 0.75);
+  f.band.pop_back();
+  CHECK_THROWS_AS(series.write(f), std::invalid_argument);
+}
+
 TEST_CASE("body outlines are closed polylines with their normals and names", "[vtk]") {
   ScratchFolder dir;
   OutlineFrame frame;
