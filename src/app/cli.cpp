@@ -11,6 +11,7 @@ exact energy ledger.
 
 Usage:
   deltasph run [CASE.toml] [--out DIR] [--set KEY=VALUE]... [--threads N]
+               [--restart FILE]
   deltasph check CASE.toml [--out DIR] [--set KEY=VALUE]...
   deltasph convergence CASE.toml --resolutions 20,40,80 [--out DIR] [--set ...]
   deltasph --help | --version
@@ -19,7 +20,10 @@ Commands:
   run     advance the case to time.end; with no CASE, runs the built-in default
           case, the paper's moving cylinder (cases/cylinder.toml, D/dx = 20, about
           6 minutes on 2 cores). Writes into DIR (default out/<case name>):
-          case.toml (resolved, units stated), ledger.csv, forces.csv, summary.json.
+          case.toml (resolved, units stated), ledger.csv and ledger.h5,
+          forces.csv, particles.pvd, body.pvd and trackers.pvd for ParaView,
+          png/ (trackers, fields, powers.png, energy.png), checkpoints/*.h5
+          and summary.json.
   check   validate the case, print particle counts, the time step and an
           estimate of the run's cost, and exit; with --out, also write the
           initial scene (particles.pvd with fluid and ghosts, their mirror
@@ -28,7 +32,8 @@ Commands:
           run the case at each D/dx, one after the other (DIR/D_over_dx_N),
           and write DIR/convergence.csv (default DIR out/convergence): time
           means and maxima of |dP_V|, |dP_P|, |dP_C|, |dP_P + dP_C|, dW at the
-          end, and the observed order between successive resolutions.
+          end, and the observed order between successive resolutions; and
+          DIR/convergence.png, the Delta terms against tU/D per resolution.
 
 Options:
   --out DIR          output folder
@@ -36,11 +41,17 @@ Options:
                      syntax, e.g. --set resolution.dx=0.01 --set time.end=0.5
   --threads N        OpenMP threads (default: all cores); results are bitwise
                      the same for any N
+  --restart FILE     continue the run saved in the checkpoint FILE, bit for bit
+                     as if it had not stopped; the case is the checkpoint's own
+                     (a CASE given must be the same case) and DIR defaults to the
+                     run folder that holds FILE
   -h, --help         this text
   --version          the version
 
 Exit status: 0 done, 1 bad input (the message names the file, key or line),
-2 the run diverged (the message gives the time and the first bad particle).
+2 the run diverged (the message gives the time and the first bad particle; the
+last good checkpoint is kept), 130 or 143 stopped by SIGINT or SIGTERM after
+writing a checkpoint (the message says where).
 )";
 }
 
@@ -66,6 +77,8 @@ Options parse_command_line(int argc, char** argv) {
     }
     if (a == "--out") {
       o.out_dir = value(a);
+    } else if (a == "--restart") {
+      o.restart = value(a);
     } else if (a == "--set") {
       o.overrides.push_back(value(a));
     } else if (a == "--resolutions") {
@@ -113,6 +126,8 @@ Options parse_command_line(int argc, char** argv) {
     throw std::invalid_argument("no command given (try deltasph --help)");
   if ((o.command == "check" || o.command == "convergence") && !o.case_path)
     throw std::invalid_argument(o.command + " needs a CASE.toml");
+  if (o.restart && o.command != "run")
+    throw std::invalid_argument("--restart goes with the run command");
   if (o.command == "convergence" && o.resolutions.size() < 2)
     throw std::invalid_argument("convergence needs --resolutions with at least two D/dx");
   return o;

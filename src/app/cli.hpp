@@ -12,8 +12,9 @@ struct Options {
   std::optional<std::string> case_path;
   std::optional<std::string> out_dir;
   std::vector<std::string> overrides;
-  int threads = 0;                 // 0: all cores
-  std::vector<double> resolutions; // convergence: D/dx values
+  int threads = 0;                    // 0: all cores
+  std::vector<double> resolutions;    // convergence: D/dx values
+  std::optional<std::string> restart; // run: the checkpoint to continue from
 };
 
 // Throws std::invalid_argument with a message for a bad command line.

@@ -3,7 +3,8 @@
 
 #include "case_file.hpp"
 #include "cli.hpp"
-#include "ledger.hpp"
+#include "ledger_history.hpp"
+#include "run_checkpoint.hpp"
 
 #include <filesystem>
 #include <vector>
@@ -14,11 +15,17 @@ int run_command(const Options& options);
 int check_command(const Options& options);
 int convergence_command(const Options& options);
 
-// One run of a loaded case into `out`: the exit status and the ledger rows.
+// One run of a loaded case into `out`: the exit status and the ledger's rows.
 struct RunOutcome {
   int status = 0;
-  std::vector<LedgerRow> rows;
+  LedgerHistory ledger;
 };
-RunOutcome run_case(const io::LoadedCase& loaded, const std::filesystem::path& out);
+// A checkpoint to continue from, read and checked against the case.
+struct Restart {
+  std::filesystem::path file;
+  RunCheckpoint checkpoint;
+};
+RunOutcome run_case(const io::LoadedCase& loaded, const std::filesystem::path& out,
+                    const Restart* restart = nullptr);
 
 } // namespace dsph::app

@@ -3,6 +3,7 @@
 #include "commands.hpp"
 
 #include "csv_table.hpp"
+#include "ledger_plots.hpp"
 #include "parallel.hpp"
 
 #include <cmath>
@@ -19,31 +20,33 @@ struct ExtraTerms {
   double dW_end = 0.0;
 };
 
-ExtraTerms measure(const std::vector<LedgerRow>& rows) {
+ExtraTerms measure(const LedgerHistory& ledger) {
   ExtraTerms e;
   // Trapezoidal time mean over the samples (they need not be evenly spaced).
   double duration = 0.0;
-  auto terms = [](const LedgerRow& r) {
-    const BoundaryPowers& b = r.powers.boundary;
-    return std::array<double, 4>{std::abs(b.dP_V), std::abs(b.dP_P), std::abs(b.dP_C),
-                                 std::abs(b.dP_P + b.dP_C)};
+  const std::vector<double> t = ledger.column("t"), dP_V = ledger.column("dP_V"),
+                            dP_P = ledger.column("dP_P"), dP_C = ledger.column("dP_C"),
+                            dW = ledger.column("dW");
+  auto terms = [&](std::size_t k) {
+    return std::array<double, 4>{std::abs(dP_V[k]), std::abs(dP_P[k]), std::abs(dP_C[k]),
+                                 std::abs(dP_P[k] + dP_C[k])};
   };
-  for (std::size_t k = 0; k < rows.size(); ++k) {
-    const auto v = terms(rows[k]);
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    const auto v = terms(k);
     for (int q = 0; q < 4; ++q)
       e.max[q] = std::max(e.max[q], v[q]);
     if (k == 0)
       continue;
-    const double dt = rows[k].t - rows[k - 1].t;
-    const auto u = terms(rows[k - 1]);
+    const double dt = t[k] - t[k - 1];
+    const auto u = terms(k - 1);
     for (int q = 0; q < 4; ++q)
       e.mean[q] += 0.5 * (u[q] + v[q]) * dt;
     duration += dt;
   }
   for (int q = 0; q < 4; ++q)
     e.mean[q] = duration > 0 ? e.mean[q] / duration : 0.0;
-  if (!rows.empty())
-    e.dW_end = rows.back().dW;
+  if (!dW.empty())
+    e.dW_end = dW.back();
   return e;
 }
 
@@ -55,6 +58,8 @@ int convergence_command(const Options& options) {
   const std::filesystem::path out = options.out_dir ? *options.out_dir : "out/convergence";
   std::filesystem::create_directories(out);
   std::vector<ExtraTerms> measured;
+  std::vector<ResolvedRun> runs;
+  Case plotted;
   for (const double resolution : options.resolutions) {
     std::vector<std::string> overrides = options.overrides;
     overrides.push_back("resolution.D_over_dx=" + std::to_string(resolution));
@@ -65,7 +70,9 @@ int convergence_command(const Options& options) {
     const RunOutcome run = run_case(loaded, out / name);
     if (run.status != 0)
       return run.status;
-    measured.push_back(measure(run.rows));
+    measured.push_back(measure(run.ledger));
+    runs.push_back({resolution, run.ledger});
+    plotted = loaded.data;
   }
   const char* terms[4] = {"dP_V", "dP_P", "dP_C", "dP_P+dP_C"};
   std::vector<std::string> columns = {"D_over_dx"};
@@ -92,6 +99,7 @@ int convergence_command(const Options& options) {
     table.append(row);
   }
   table.flush();
+  draw_convergence_plot(plotted, runs, out / "convergence.png");
   std::fprintf(stderr, "deltasph convergence: %s\n", (out / "convergence.csv").string().c_str());
   return 0;
 }

@@ -43,6 +43,22 @@ io::ParticleFrame particle_frame(Simulation& sim) {
   return frame;
 }
 
+io::TrackerFrame tracker_frame(const Simulation& sim) {
+  io::TrackerFrame frame;
+  frame.time = sim.time();
+  const Domain& domain = sim.case_data().domain;
+  const StateView<const double> y = sim.state();
+  const std::size_t m = sim.tracker_count();
+  for (std::size_t k = 0; k < m; ++k) {
+    frame.x.push_back(domain.wrap(0, y.tracker[0][k]));
+    frame.y.push_back(domain.wrap(1, y.tracker[1][k]));
+  }
+  frame.ux = sim.tracker_velocity()[0];
+  frame.uy = sim.tracker_velocity()[1];
+  frame.band = sim.tracker_bands();
+  return frame;
+}
+
 io::OutlineFrame outline_frame(const Simulation& sim) {
   io::OutlineFrame frame;
   frame.time = sim.time();

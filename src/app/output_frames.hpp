@@ -9,5 +9,8 @@ namespace dsph::app {
 
 io::ParticleFrame particle_frame(Simulation& sim);
 io::OutlineFrame outline_frame(const Simulation& sim);
+// The trackers, wrapped into the tank, with their velocities at the last
+// output_fields() (call particle_frame first).
+io::TrackerFrame tracker_frame(const Simulation& sim);
 
 } // namespace dsph::app

@@ -1,4 +1,4 @@
-// PNG pictures of a run, drawn off-screen at each particle frame: the fields listed in
+// PNG pictures of a run, drawn off-screen every time.png_every: the pictures listed in
 // render.fields, over the tank with the bodies filled.
 #pragma once
 
@@ -10,9 +10,10 @@
 namespace dsph::app {
 
 // Writes png/<field>_NNNNNN.png for each field of c.render.fields from the first
-// `fluid` particles of the frame.
+// `fluid` particles of the frame; trackers_NNNNNN.png only when there are trackers.
 void draw_pictures(const Case& c, const io::ParticleFrame& particles,
                    const io::OutlineFrame& bodies, std::size_t fluid,
-                   const std::filesystem::path& png_dir, long index);
+                   const io::TrackerFrame* trackers, const std::filesystem::path& png_dir,
+                   long index);
 
 } // namespace dsph::app

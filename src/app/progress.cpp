@@ -6,9 +6,9 @@
 
 namespace dsph::app {
 
-Progress::Progress(long total_steps, double end_time)
-    : total_(total_steps), end_(end_time), start_(std::chrono::steady_clock::now()), last_(start_),
-      tty_(::isatty(STDERR_FILENO)) {}
+Progress::Progress(long total_steps, double end_time, long first_step)
+    : total_(total_steps), first_(first_step), end_(end_time),
+      start_(std::chrono::steady_clock::now()), last_(start_), tty_(::isatty(STDERR_FILENO)) {}
 
 double Progress::elapsed_s() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
@@ -29,7 +29,7 @@ void Progress::finish(long step, double t) {
 
 void Progress::print(long step, double t, bool final) {
   const double elapsed = elapsed_s();
-  const double rate = elapsed > 0 ? step / elapsed : 0.0;
+  const double rate = elapsed > 0 ? (step - first_) / elapsed : 0.0;
   const double eta = rate > 0 ? (total_ - step) / rate : 0.0;
   const int m = static_cast<int>(eta) / 60, s = static_cast<int>(eta) % 60;
   std::fprintf(stderr, "%st = %.4g / %.4g s  step %ld/%ld  %.1f steps/s  %s %d:%02d%s",

@@ -8,13 +8,15 @@ namespace dsph::app {
 
 class Progress {
 public:
-  Progress(long total_steps, double end_time);
+  // first_step: where the run starts (a restart), for the rate and the ETA.
+  Progress(long total_steps, double end_time, long first_step = 0);
   void update(long step, double t);
   void finish(long step, double t);
   double elapsed_s() const;
 
 private:
   long total_;
+  long first_;
   double end_;
   std::chrono::steady_clock::time_point start_;
   std::chrono::steady_clock::time_point last_;

@@ -1,5 +1,6 @@
-// `deltasph run`: load the case, set up the particles, advance to time.end and
-// write the resolved case, the ledger and the summary.
+// `deltasph run`: load the case (or a checkpoint), set up the particles, advance to
+// time.end and write the resolved case, the ledger, the frames, the pictures, the
+// checkpoints and the summary.
 #include "commands.hpp"
 
 #include "atomic_file.hpp"
@@ -8,15 +9,20 @@
 #include "geometry/case_scene.hpp"
 #include "initial_conditions.hpp"
 #include "input_error.hpp"
+#include "ledger_h5.hpp"
+#include "ledger_plots.hpp"
 #include "output_frames.hpp"
 #include "parallel.hpp"
 #include "pictures.hpp"
 #include "progress.hpp"
+#include "run_checkpoint.hpp"
+#include "signals.hpp"
 #include "simulation.hpp"
 #include "summary.hpp"
 #include "vtk_series.hpp"
 
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -25,9 +31,24 @@ namespace dsph::app {
 
 namespace {
 
-io::LoadedCase load(const Options& o) {
-  return o.case_path ? io::load_case(*o.case_path, o.overrides)
-                     : io::load_default_case(o.overrides);
+io::LoadedCase load(const Options& o, const RunCheckpoint* checkpoint) {
+  if (o.case_path)
+    return io::load_case(*o.case_path, o.overrides);
+  if (checkpoint) // the checkpoint's own case; its file paths are absolute
+    return io::load_case_text(checkpoint->case_toml, *o.restart + " (its case)", ".", o.overrides);
+  return io::load_default_case(o.overrides);
+}
+
+// A restart writes into the run folder that holds checkpoints/FILE, unless told.
+std::filesystem::path output_folder(const Options& o, const Case& c) {
+  if (o.out_dir)
+    return *o.out_dir;
+  if (o.restart) {
+    const std::filesystem::path folder = std::filesystem::path(*o.restart).parent_path();
+    if (folder.filename() == "checkpoints")
+      return folder.parent_path().empty() ? "." : folder.parent_path();
+  }
+  return "out/" + c.name;
 }
 
 double relative_balance(const LedgerRow& row, const Energies& initial) {
@@ -71,118 +92,219 @@ std::vector<double> force_values(const Simulation& sim, const LedgerRow& row) {
 } // namespace
 
 int run_command(const Options& options) {
-  const io::LoadedCase loaded = load(options);
   if (options.threads > 0)
     set_thread_count(options.threads);
-  const std::filesystem::path out = options.out_dir ? *options.out_dir : "out/" + loaded.data.name;
-  return run_case(loaded, out).status;
+  std::optional<Restart> restart;
+  if (options.restart)
+    restart = Restart{*options.restart, read_run_checkpoint(*options.restart)};
+  const io::LoadedCase loaded = load(options, restart ? &restart->checkpoint : nullptr);
+  if (restart)
+    check_same_case(restart->checkpoint.case_toml, loaded.resolved_toml, restart->file);
+  return run_case(loaded, output_folder(options, loaded.data), restart ? &*restart : nullptr)
+      .status;
 }
 
-RunOutcome run_case(const io::LoadedCase& loaded, const std::filesystem::path& out) {
+RunOutcome run_case(const io::LoadedCase& loaded, const std::filesystem::path& out,
+                    const Restart* restart) {
   const Case& c = loaded.data;
   const geometry::Scene scene =
       geometry::build_scene(c); // checks the geometry before anything runs
-  std::filesystem::create_directories(out);
-  RunOutcome outcome;
-  write_file_atomically((out / "case.toml").string(), loaded.resolved_toml);
-
   Simulation sim(c, initial_particles(c, scene.fluid), geometry::make_solids(c, scene));
   const TimeStep& ts = sim.time_step();
+  RunRecord record(c.time.vtu_every, c.time.png_every, c.time.checkpoint_every, ts.dt);
+  record.ledger.columns = ledger_columns(sim.solid_names());
+  record.forces.columns = force_columns(sim);
+  if (restart) {
+    const RunCheckpoint& cp = restart->checkpoint;
+    try {
+      sim.restore(cp.simulation);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(restart->file.string() + ": " + e.what());
+    }
+    if (cp.run.ledger.columns != record.ledger.columns ||
+        cp.run.forces.columns != record.forces.columns)
+      throw InputError(restart->file.string() + ": its ledger columns are not this case's");
+    const Interval vtu = record.vtu, png = record.png, checkpoint = record.checkpoint;
+    record = cp.run;
+    record.vtu = vtu;
+    record.png = png;
+    record.checkpoint = checkpoint;
+    record.vtu.resume(cp.run.vtu.next(), cp.run.vtu.last());
+    record.png.resume(cp.run.png.next(), cp.run.png.last());
+    record.checkpoint.resume(cp.run.checkpoint.next(), cp.run.checkpoint.last());
+  }
+  std::filesystem::create_directories(out);
+  write_file_atomically((out / "case.toml").string(), loaded.resolved_toml);
   std::fprintf(stderr,
-               "deltasph: %s, %zu fluid and %zu ghost particles, dt = %.4g s (%s limit), %ld "
-               "steps -> %s\n",
-               c.name.c_str(), sim.fluid_count(), sim.ghosts().size(), ts.dt, ts.limited_by.c_str(),
-               ts.steps, out.string().c_str());
+               "deltasph: %s, %zu fluid and %zu ghost particles, %zu trackers, dt = %.4g s (%s "
+               "limit), %ld steps -> %s\n",
+               c.name.c_str(), sim.fluid_count(), sim.ghosts().size(), sim.tracker_count(), ts.dt,
+               ts.limited_by.c_str(), ts.steps, out.string().c_str());
+  if (restart)
+    std::fprintf(stderr, "deltasph: restarting from %s at t = %.6g (step %ld)\n",
+                 restart->file.string().c_str(), sim.time(), sim.step_index());
 
-  io::CsvTable ledger(out / "ledger.csv", ledger_columns(sim.solid_names()));
-  io::CsvTable forces(out / "forces.csv", force_columns(sim));
+  // Tables and series hold what the run wrote before its checkpoint, and go on from there.
+  io::CsvTable ledger_csv(out / "ledger.csv", record.ledger.columns);
+  io::CsvTable forces_csv(out / "forces.csv", record.forces.columns);
+  for (const std::vector<double>& row : record.ledger.rows)
+    ledger_csv.append(row);
+  for (const std::vector<double>& row : record.forces.rows)
+    forces_csv.append(row);
+  io::LedgerH5 ledger_h5(out / "ledger.h5", record.ledger.columns, record.ledger.rows);
   io::VtkSeries particles(out, "particles");
-  std::optional<io::VtkSeries> bodies;
+  std::optional<io::VtkSeries> bodies, trackers;
   if (!c.bodies.empty())
     bodies.emplace(out, "body");
-  long frames_written = 0;
-  double last_frame_time = -1.0;
-  // Frames at the first step on or after each multiple of time.vtu_every, and at the end.
-  auto write_frames = [&](bool last) {
-    if (c.time.vtu_every <= 0.0 || sim.time() == last_frame_time)
-      return;
-    const double due = frames_written * c.time.vtu_every;
-    if (!last && sim.time() < due - 1e-9 * ts.dt)
+  if (sim.tracker_count() > 0)
+    trackers.emplace(out, "trackers");
+  if (restart) {
+    particles.resume(record.particle_frames);
+    if (bodies)
+      bodies->resume(record.body_frames);
+    if (trackers)
+      trackers->resume(record.tracker_frames);
+  }
+
+  // Frames every time.vtu_every and pictures every time.png_every, and both at the end.
+  const bool pictures = c.render.enabled && !c.render.fields.empty();
+  auto write_outputs = [&](bool end) {
+    const double t = sim.time();
+    auto due = [&](const Interval& i, bool wanted) {
+      return wanted && (end ? i.due_at_end(t) : i.due(t));
+    };
+    const bool vtu = due(record.vtu, c.time.vtu_every > 0.0);
+    const bool png = due(record.png, pictures && c.time.png_every > 0.0);
+    if (!vtu && !png)
       return;
     const io::ParticleFrame frame = particle_frame(sim);
     const io::OutlineFrame outlines = outline_frame(sim);
-    particles.write(frame);
-    if (bodies)
-      bodies->write(outlines);
-    draw_pictures(c, frame, outlines, sim.fluid_count(), out / "png",
-                  static_cast<long>(particles.frames()) - 1);
-    ++frames_written;
-    last_frame_time = sim.time();
-    while (frames_written * c.time.vtu_every <= sim.time() + 1e-9 * ts.dt)
-      ++frames_written; // a step longer than vtu_every writes once
+    const io::TrackerFrame tracker_points = tracker_frame(sim);
+    if (vtu) {
+      particles.write(frame);
+      record.particle_frames = particles.frames();
+      if (bodies) {
+        bodies->write(outlines);
+        record.body_frames = bodies->frames();
+      }
+      if (trackers) {
+        trackers->write(tracker_points);
+        record.tracker_frames = trackers->frames();
+      }
+      record.vtu.done(t);
+    }
+    if (png) {
+      draw_pictures(c, frame, outlines, sim.fluid_count(), &tracker_points, out / "png",
+                    record.pictures++);
+      record.png.done(t);
+    }
   };
-  write_frames(false);
+
   io::RunSummary summary;
   summary.case_name = c.name;
   summary.fluid_particles = sim.fluid_count();
   summary.ghost_particles = sim.ghosts().size();
+  summary.trackers = sim.tracker_count();
   summary.dt = ts.dt;
   summary.threads = thread_count();
-  Progress progress(ts.steps, c.time.end);
-  int status = 0;
-  auto record = [&](const LedgerRow& row) {
-    outcome.rows.push_back(row);
-    ledger.append(ledger_values(row));
-    forces.append(force_values(sim, row));
+  summary.restarted_from_step = restart ? sim.step_index() : -1;
+  std::filesystem::path last_checkpoint;
+  // The files on disk agree with the checkpoint: the tables are flushed first.
+  auto save_checkpoint = [&] {
+    record.checkpoint.done(sim.time());
+    ledger_csv.flush();
+    forces_csv.flush();
+    last_checkpoint = checkpoint_path(out, sim.step_index());
+    write_run_checkpoint(last_checkpoint, loaded.resolved_toml, sim, record);
+  };
+  auto record_row = [&](const LedgerRow& row) {
+    const std::vector<double> values = ledger_values(row);
+    ledger_csv.append(values);
+    ledger_h5.append(values);
+    record.ledger.rows.push_back(values);
+    record.forces.rows.push_back(force_values(sim, row));
+    forces_csv.append(record.forces.rows.back());
     const Simulation::Penetration inside = sim.particles_inside_bodies();
     const double depth = inside.max_depth / c.resolution.dx;
-    if (inside.count > summary.particles_inside_bodies || depth > summary.max_penetration_dx)
+    if (inside.count > record.particles_inside_bodies || depth > record.max_penetration_dx)
       std::fprintf(stderr,
                    "\ndeltasph: warning: %zu fluid particles inside a body at t = %.6g, the "
                    "deepest %.3g dx below its surface\n",
                    inside.count, row.t, depth);
-    summary.particles_inside_bodies = std::max(summary.particles_inside_bodies, inside.count);
-    summary.max_penetration_dx = std::max(summary.max_penetration_dx, depth);
+    record.particles_inside_bodies = std::max(record.particles_inside_bodies, inside.count);
+    record.max_penetration_dx = std::max(record.max_penetration_dx, depth);
   };
+
+  RunOutcome outcome;
+  Progress progress(ts.steps, c.time.end, sim.step_index());
+  const InterruptGuard interrupts;
+  int status = 0;
   try {
-    while (sim.step_index() < ts.steps) {
+    write_outputs(false);
+    while (sim.step_index() < ts.steps && InterruptGuard::received() == 0) {
       const bool sample = sim.step_index() % c.time.ledger_every_steps == 0;
       sim.step(sample);
       if (sample)
-        record(sim.sampled_row());
-      if (sim.step_index() < ts.steps)
-        write_frames(false);
+        record_row(sim.sampled_row());
+      if (sim.step_index() < ts.steps) {
+        write_outputs(false);
+        if (record.checkpoint.due(sim.time()))
+          save_checkpoint();
+      }
       progress.update(sim.step_index(), sim.time());
     }
-    const LedgerRow last = sim.current_row();
-    record(last);
-    write_frames(true);
-    summary.status = "finished";
-    summary.final_relative_balance_residual = relative_balance(last, sim.initial_energies());
-    progress.finish(sim.step_index(), sim.time());
+    if (const int signal = InterruptGuard::received()) {
+      save_checkpoint();
+      std::fprintf(stderr,
+                   "\ndeltasph: stopped by %s at t = %.6g (step %ld); to continue:\n  deltasph run "
+                   "--restart %s\n",
+                   signal == SIGINT ? "SIGINT" : "SIGTERM", sim.time(), sim.step_index(),
+                   last_checkpoint.string().c_str());
+      summary.status = "interrupted";
+      summary.message = "stopped by a signal; checkpoint " + last_checkpoint.string();
+      status = 128 + signal;
+    } else {
+      const LedgerRow last = sim.current_row();
+      record_row(last);
+      write_outputs(true);
+      if (record.checkpoint.due_at_end(sim.time()))
+        save_checkpoint();
+      summary.status = "finished";
+      summary.final_relative_balance_residual = relative_balance(last, sim.initial_energies());
+      progress.finish(sim.step_index(), sim.time());
+    }
   } catch (const Divergence& e) {
-    std::fprintf(stderr, "\ndeltasph: %s\n", e.what());
+    const std::string kept = last_checkpoint.empty()
+                                 ? "no checkpoint was written before"
+                                 : "the last good checkpoint is " + last_checkpoint.string();
+    std::fprintf(stderr, "\ndeltasph: %s; %s\n", e.what(), kept.c_str());
     summary.status = "diverged";
-    summary.message = e.what();
+    summary.message = std::string(e.what()) + "; " + kept;
     status = 2;
   }
-  ledger.flush();
-  forces.flush();
+  ledger_csv.flush();
+  forces_csv.flush();
+  draw_ledger_plots(c, record.ledger, out / "png");
   summary.steps = sim.step_index();
   summary.end_time = sim.time();
   summary.wall_time_s = progress.elapsed_s();
+  const long steps_here = sim.step_index() - std::max(0L, summary.restarted_from_step);
   summary.particle_stage_updates_per_s =
-      summary.wall_time_s > 0 ? 4.0 * sim.fluid_count() * sim.step_index() / summary.wall_time_s
-                              : 0.0;
+      summary.wall_time_s > 0 ? 4.0 * sim.fluid_count() * steps_here / summary.wall_time_s : 0.0;
   summary.max_relative_identity_residual = sim.max_relative_identity_residual();
   summary.max_relative_eq17_residual = sim.max_relative_eq17_residual();
   summary.shepard_fallbacks = sim.extension_counts().shepard;
   summary.mirror_nodes_without_fluid = sim.extension_counts().empty;
+  summary.particles_inside_bodies = record.particles_inside_bodies;
+  summary.max_penetration_dx = record.max_penetration_dx;
+  summary.tracker_projections = sim.tracker_projections();
+  summary.last_checkpoint = last_checkpoint.string();
   io::write_summary(out / "summary.json", summary);
   if (status == 0)
     std::fprintf(stderr, "deltasph: done; relative balance residual %.3g; results in %s\n",
                  summary.final_relative_balance_residual, out.string().c_str());
   outcome.status = status;
+  outcome.ledger = record.ledger;
   return outcome;
 }
 

@@ -34,6 +34,7 @@ expect_status("a body outside the tank exits 1" 1 "not inside the tank" ${app} c
 add_test(NAME "app: convergence runs each resolution and writes the observed orders"
          COMMAND sh -c "\"$0\" convergence \"$1\" --resolutions 8,16 --set time.end=1.5 --out \"$2\" &&
                         test -f \"$2/D_over_dx_8/ledger.csv\" && test -f \"$2/D_over_dx_16/ledger.csv\" &&
+                        test -s \"$2/convergence.png\" &&
                         awk -F, 'NR==3 { for (k = 4; k <= 13; k += 3) if ($k !~ /^-?[0-9]/) exit 1; ok = 1 } END { exit !ok }' \"$2/convergence.csv\" &&
                         cat \"$2/convergence.csv\""
                  ${app} ${cases}/cylinder.toml ${work}/convergence)
@@ -55,9 +56,30 @@ add_test(NAME "app: check --out writes the initial scene for ParaView"
                         test -f \"$2/body/body_000000.vtu\""
                  ${app} ${cases}/cylinder.toml ${work}/scene)
 
-# Pictures at each frame, with no X display: png/vorticity_NNNNNN.png of render.size.
+# Pictures at each frame, with no X display: png/vorticity_NNNNNN.png of render.size,
+# the trackers, and the ledger plots at the end.
 add_test(NAME "app: run draws vorticity pictures of render.size without a display"
          COMMAND sh -c "unset DISPLAY; \"$0\" run \"$1\" --set resolution.D_over_dx=8 --set time.end=0.1 --set time.vtu_every=0.1 --set render.size=[800,200] --out \"$2\" &&
                         f=\"$2/png/vorticity_000001.png\" && test -f \"$f\" &&
+                        test -s \"$2/png/trackers_000001.png\" && test -s \"$2/png/powers.png\" && test -s \"$2/png/energy.png\" &&
                         test \"$(od -An -tu1 -j16 -N8 \"$f\" | awk '{print $1*16777216+$2*65536+$3*256+$4, $5*16777216+$6*65536+$7*256+$8}')\" = '800 200'"
                  ${app} ${cases}/cylinder.toml ${work}/pictures)
+
+# Checkpoints: a restart from a mid-run checkpoint and a restart after SIGTERM both give
+# the uninterrupted run's files byte for byte; damaged and foreign checkpoints exit 1.
+add_test(NAME "app: restarts reproduce the uninterrupted run bit for bit, SIGTERM included"
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/restart.sh ${app} ${cases}/cylinder.toml ${work}/restart)
+set_tests_properties("app: restarts reproduce the uninterrupted run bit for bit, SIGTERM included"
+                     PROPERTIES PASS_REGULAR_EXPRESSION "SIGTERM, then restart.*outputs identical"
+                                FAIL_REGULAR_EXPRESSION "FAILED")
+
+# A run driven to divergence (the body at 20 U crushes the fluid) exits 2 and keeps
+# its last good checkpoint, which a restart reads.
+add_test(NAME "app: a diverging run exits 2 and keeps its last good checkpoint"
+         COMMAND sh -c "\"$0\" run \"$1\" --set resolution.D_over_dx=8 --set body[0].motion.velocity=[20.0,0.0] --set time.end=1 --set time.checkpoint_every=0.05 --set render.enabled=false --set time.vtu_every=0 --out \"$2\" 2>\"$2.log\"; s=$?; cat \"$2.log\";
+                        test $s -eq 2 || exit 1;
+                        f=$(grep -o 'last good checkpoint is [^ ]*h5' \"$2.log\" | cut -d' ' -f5) && test -f \"$f\" &&
+                        \"$0\" run --restart \"$f\" 2>&1 | grep -q 'restarting from'"
+                 ${app} ${cases}/cylinder.toml ${work}/diverging)
+set_tests_properties("app: a diverging run exits 2 and keeps its last good checkpoint"
+                     PROPERTIES PASS_REGULAR_EXPRESSION "the last good checkpoint is .*checkpoint_0000[0-9][0-9].h5")

@@ -1,0 +1,28 @@
+// The ledger's plots at the end of a run (the paper's Fig. 3-5, 8, 10-11) and the
+// convergence study's (Fig. 6-7), drawn with render/'s charts against tU/D.
+#pragma once
+
+#include "case.hpp"
+#include "ledger_history.hpp"
+
+#include <filesystem>
+#include <vector>
+
+namespace dsph::app {
+
+// png/powers.png: dEM_dt, dEC_dt, P_V, P_delta, Ps_P, Ps_C, Pbf_P, Ps_V, Pbf_V;
+// png/energy.png: E_M - E_M(0), E_C - E_C(0), Q_V, W_bf, W_s. Nothing if rendering is
+// off or there are fewer than two rows.
+void draw_ledger_plots(const Case& c, const LedgerHistory& ledger,
+                       const std::filesystem::path& png_dir);
+
+// One run of a convergence study: its D/dx and its ledger.
+struct ResolvedRun {
+  double D_over_dx = 0.0;
+  LedgerHistory ledger;
+};
+// convergence.png: dP_V, dP_P and dP_C against tU/D for each resolution.
+void draw_convergence_plot(const Case& c, const std::vector<ResolvedRun>& runs,
+                           const std::filesystem::path& path);
+
+} // namespace dsph::app

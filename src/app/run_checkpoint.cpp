@@ -1,0 +1,171 @@
+// The names under which a run's checkpoint stores its values. Tables are stored as
+// one flat array of their rows with the column count beside it.
+#include "run_checkpoint.hpp"
+
+#include "checkpoint_file.hpp"
+#include "input_error.hpp"
+#include "version.hpp"
+
+#include <cstdio>
+#include <sstream>
+
+namespace dsph::app {
+
+namespace {
+
+void put_table(io::CheckpointRecord& r, const std::string& name, const LedgerHistory& table) {
+  std::vector<double> flat;
+  for (const std::vector<double>& row : table.rows)
+    flat.insert(flat.end(), row.begin(), row.end());
+  r.arrays[name + "_rows"] = std::move(flat);
+  r.integers[name + "_columns"] = static_cast<std::int64_t>(table.columns.size());
+  std::string names;
+  for (const std::string& c : table.columns)
+    names += c + "\n";
+  r.texts[name + "_column_names"] = names;
+}
+
+template <class Map>
+const typename Map::mapped_type& need(const Map& map, const std::string& name,
+                                      const std::filesystem::path& file) {
+  const auto it = map.find(name);
+  if (it == map.end())
+    throw InputError(file.string() + ": not a checkpoint of this deltasph: '" + name +
+                     "' is missing");
+  return it->second;
+}
+
+LedgerHistory get_table(const io::CheckpointRecord& r, const std::string& name,
+                        const std::filesystem::path& file) {
+  LedgerHistory table;
+  std::istringstream names(need(r.texts, name + "_column_names", file));
+  for (std::string line; std::getline(names, line);)
+    table.columns.push_back(line);
+  const auto columns = static_cast<std::size_t>(need(r.integers, name + "_columns", file));
+  const std::vector<double>& flat = need(r.arrays, name + "_rows", file);
+  if (columns != table.columns.size() || columns == 0 || flat.size() % columns != 0)
+    throw InputError(file.string() + ": the table '" + name + "' does not fit its columns");
+  for (std::size_t k = 0; k < flat.size(); k += columns)
+    table.rows.emplace_back(flat.begin() + k, flat.begin() + k + columns);
+  return table;
+}
+
+void put_interval(io::CheckpointRecord& r, const std::string& name, const Interval& i) {
+  r.integers[name + "_next"] = i.next();
+  r.scalars[name + "_last"] = i.last();
+}
+
+void get_interval(const io::CheckpointRecord& r, const std::string& name, Interval& i,
+                  const std::filesystem::path& file) {
+  i.resume(static_cast<long>(need(r.integers, name + "_next", file)),
+           need(r.scalars, name + "_last", file));
+}
+
+// The resolved case without its comment lines (which name the file it was read from).
+std::vector<std::string> case_lines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty() && line[0] != '#')
+      lines.push_back(line);
+  return lines;
+}
+
+} // namespace
+
+std::filesystem::path checkpoint_path(const std::filesystem::path& out, long step) {
+  char name[48];
+  std::snprintf(name, sizeof name, "checkpoint_%06ld.h5", step);
+  return out / "checkpoints" / name;
+}
+
+void write_run_checkpoint(const std::filesystem::path& path, const std::string& case_toml,
+                          const Simulation& sim, const RunRecord& run) {
+  const SimulationSnapshot s = sim.snapshot();
+  io::CheckpointRecord r;
+  r.case_toml = case_toml;
+  r.texts["deltasph_version"] = version;
+  r.scalars["t"] = s.t;
+  r.integers["step"] = s.step;
+  r.arrays["state"] = s.state;
+  r.arrays["mass"] = s.mass;
+  r.integers["fluid_particles"] = static_cast<std::int64_t>(s.mass.size());
+  r.integers["trackers"] = static_cast<std::int64_t>(sim.tracker_count());
+  r.scalars["E_K0"] = s.initial.E_K;
+  r.scalars["E_P0"] = s.initial.E_P;
+  r.scalars["E_C0"] = s.initial.E_C;
+  r.integers["shepard_fallbacks"] = s.extension_counts.shepard;
+  r.integers["mirror_nodes_without_fluid"] = s.extension_counts.empty;
+  r.integers["tracker_projections"] = s.tracker_projections;
+  r.scalars["max_relative_identity_residual"] = s.max_identity_residual;
+  r.scalars["max_relative_eq17_residual"] = s.max_eq17_residual;
+  r.integers["stages_evaluated"] = s.stages_evaluated;
+  put_table(r, "ledger", run.ledger);
+  put_table(r, "forces", run.forces);
+  put_interval(r, "vtu", run.vtu);
+  put_interval(r, "png", run.png);
+  put_interval(r, "checkpoint", run.checkpoint);
+  r.integers["pictures"] = run.pictures;
+  r.integers["particle_frames"] = static_cast<std::int64_t>(run.particle_frames);
+  r.integers["body_frames"] = static_cast<std::int64_t>(run.body_frames);
+  r.integers["tracker_frames"] = static_cast<std::int64_t>(run.tracker_frames);
+  r.integers["particles_inside_bodies"] = static_cast<std::int64_t>(run.particles_inside_bodies);
+  r.scalars["max_penetration_dx"] = run.max_penetration_dx;
+  std::filesystem::create_directories(path.parent_path());
+  io::write_checkpoint(path, r);
+}
+
+RunCheckpoint read_run_checkpoint(const std::filesystem::path& path) {
+  io::CheckpointRecord r;
+  try {
+    r = io::read_checkpoint(path);
+  } catch (const io::CheckpointError& e) {
+    throw InputError(e.what());
+  }
+  RunCheckpoint c;
+  c.case_toml = r.case_toml;
+  SimulationSnapshot& s = c.simulation;
+  s.t = need(r.scalars, "t", path);
+  s.step = static_cast<long>(need(r.integers, "step", path));
+  s.state = need(r.arrays, "state", path);
+  s.mass = need(r.arrays, "mass", path);
+  if (static_cast<std::int64_t>(s.mass.size()) != need(r.integers, "fluid_particles", path))
+    throw InputError(path.string() + ": the mass array does not fit the particle count");
+  s.initial.E_K = need(r.scalars, "E_K0", path);
+  s.initial.E_P = need(r.scalars, "E_P0", path);
+  s.initial.E_C = need(r.scalars, "E_C0", path);
+  s.extension_counts.shepard = need(r.integers, "shepard_fallbacks", path);
+  s.extension_counts.empty = need(r.integers, "mirror_nodes_without_fluid", path);
+  s.tracker_projections = static_cast<long>(need(r.integers, "tracker_projections", path));
+  s.max_identity_residual = need(r.scalars, "max_relative_identity_residual", path);
+  s.max_eq17_residual = need(r.scalars, "max_relative_eq17_residual", path);
+  s.stages_evaluated = static_cast<long>(need(r.integers, "stages_evaluated", path));
+  RunRecord& run = c.run;
+  run.ledger = get_table(r, "ledger", path);
+  run.forces = get_table(r, "forces", path);
+  get_interval(r, "vtu", run.vtu, path);
+  get_interval(r, "png", run.png, path);
+  get_interval(r, "checkpoint", run.checkpoint, path);
+  run.pictures = static_cast<long>(need(r.integers, "pictures", path));
+  run.particle_frames = static_cast<std::size_t>(need(r.integers, "particle_frames", path));
+  run.body_frames = static_cast<std::size_t>(need(r.integers, "body_frames", path));
+  run.tracker_frames = static_cast<std::size_t>(need(r.integers, "tracker_frames", path));
+  run.particles_inside_bodies =
+      static_cast<std::size_t>(need(r.integers, "particles_inside_bodies", path));
+  run.max_penetration_dx = need(r.scalars, "max_penetration_dx", path);
+  return c;
+}
+
+void check_same_case(const std::string& checkpoint_case, const std::string& this_case,
+                     const std::filesystem::path& checkpoint) {
+  const std::vector<std::string> a = case_lines(checkpoint_case), b = case_lines(this_case);
+  for (std::size_t k = 0; k < std::max(a.size(), b.size()); ++k) {
+    const std::string x = k < a.size() ? a[k] : "(nothing)";
+    const std::string y = k < b.size() ? b[k] : "(nothing)";
+    if (x != y)
+      throw InputError(checkpoint.string() + ": the checkpoint is of another case; it has\n  " + x +
+                       "\nwhere this case has\n  " + y);
+  }
+}
+
+} // namespace dsph::app
