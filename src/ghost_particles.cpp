@@ -39,6 +39,13 @@ void GhostParticles::layout(const std::vector<Solid>& solids, double ghost_mass)
     v->assign(n, 0.0);
 }
 
+std::vector<double> GhostParticles::sight_planes(double h) const {
+  std::vector<double> plane(size());
+  for (std::size_t g = 0; g < size(); ++g)
+    plane[g] = 0.5 * mirror_distance[g] - h;
+  return plane;
+}
+
 void GhostParticles::place(const std::vector<Solid>& solids, const std::vector<RigidState>& states,
                            const Domain& domain) {
   parallel_for(static_cast<std::ptrdiff_t>(size()), [&](std::ptrdiff_t g) {

@@ -30,6 +30,14 @@ struct GhostParticles {
 
   std::size_t size() const { return solid.size(); }
   void layout(const std::vector<Solid>& solids, double ghost_mass);
+  // The side of each ghost from which the fluid sees it (OtherPoints::plane): fluid
+  // particle i sees ghost g when (r_i - r_g) . n_g > d_g - h, d_g the ghost's depth,
+  // i.e. when r_i lies less than h behind the tangent at g's surface point. In a body
+  // thinner than two kernel supports (the inclined ellipse at D/dx = 16 is 6.4 dx
+  // thick), the ghosts that mirror the far side's fluid are then not taken for this
+  // side's, which let pressure-side particles into the body; near a flat wall, or a
+  // surface whose radius of curvature is not small against h, no pair is dropped.
+  std::vector<double> sight_planes(double h) const;
   // Carries every ghost rigidly with its solid's state at the stage time.
   void place(const std::vector<Solid>& solids, const std::vector<RigidState>& states,
              const Domain& domain);

@@ -19,8 +19,10 @@ void displacements(double xi, double yi, const double* __restrict bx, const doub
 
 } // namespace
 
-void CellBlock::gather(const NeighbourGrid& grid, int cell, const PerAxis<const double*>& r) {
+void CellBlock::gather(const NeighbourGrid& grid, int cell, const PerAxis<const double*>& r,
+                       const OtherPoints* sides) {
   size = 0;
+  sided = sides != nullptr;
   grid.for_each_block_cell(cell, [&](int c, double sx, double sy) {
     const auto [first, last] = grid.cell_range(c);
     const std::size_t need = size + static_cast<std::size_t>(last - first);
@@ -32,6 +34,11 @@ void CellBlock::gather(const NeighbourGrid& grid, int cell, const PerAxis<const 
       shift_x.resize(cap);
       shift_y.resize(cap);
     }
+    if (sided && plane.size() < index.size()) {
+      normal_x.resize(index.size());
+      normal_y.resize(index.size());
+      plane.resize(index.size());
+    }
     for (std::int32_t k = first; k < last; ++k) {
       const std::int32_t j = grid.sorted()[k];
       index[size] = j;
@@ -39,6 +46,11 @@ void CellBlock::gather(const NeighbourGrid& grid, int cell, const PerAxis<const 
       y[size] = r[1][j];
       shift_x[size] = sx;
       shift_y[size] = sy;
+      if (sided) {
+        normal_x[size] = sides->normal[0][j];
+        normal_y[size] = sides->normal[1][j];
+        plane[size] = sides->plane[j];
+      }
       ++size;
     }
   });
@@ -60,9 +72,21 @@ void CellBlock::neighbours_of(double xi, double yi, double support2, NeighbourLi
   const double* __restrict t2 = r2.data();
   std::int32_t* __restrict slot = out.slot.data();
   std::size_t n = 0;
-  for (std::size_t k = 0; k < m; ++k) {
-    slot[n] = static_cast<std::int32_t>(k);
-    n += (t2[k] < support2) & (t2[k] > 0.0);
+  if (sided) {
+    const double* __restrict ex = dx.data();
+    const double* __restrict ey = dy.data();
+    const double* __restrict nx = normal_x.data();
+    const double* __restrict ny = normal_y.data();
+    const double* __restrict c = plane.data();
+    for (std::size_t k = 0; k < m; ++k) {
+      slot[n] = static_cast<std::int32_t>(k);
+      n += (t2[k] < support2) & (t2[k] > 0.0) & (ex[k] * nx[k] + ey[k] * ny[k] > c[k]);
+    }
+  } else {
+    for (std::size_t k = 0; k < m; ++k) {
+      slot[n] = static_cast<std::int32_t>(k);
+      n += (t2[k] < support2) & (t2[k] > 0.0);
+    }
   }
   out.size = n;
   out.j = index.data();

@@ -28,20 +28,28 @@ struct NeighbourList {
 struct CellBlock {
   std::vector<std::int32_t> index;
   std::vector<double> x, y, shift_x, shift_y;
+  std::vector<double> normal_x, normal_y, plane; // with gather(..., side) only
   std::size_t size = 0;
+  bool sided = false; // neighbours only on the side of their plane (OtherPoints)
   // Scratch for the displacements of every point of the block from one particle.
   mutable std::vector<double> dx, dy, r2;
 
-  void gather(const NeighbourGrid& grid, int cell, const PerAxis<const double*>& r);
+  // With `sides` (the OtherPoints), a point of the block is a neighbour of r_i only if
+  // (r_i - r_j) . n_j > plane_j.
+  void gather(const NeighbourGrid& grid, int cell, const PerAxis<const double*>& r,
+              const struct OtherPoints* sides = nullptr);
   // Fills the neighbours of the point (xi, yi) within the support (r2 > 0).
   void neighbours_of(double xi, double yi, double support2, NeighbourList& out) const;
 };
 
 // The points of a second grid (the ghosts) that a pass visits beside the fluid;
-// its grid must have the same cell layout as the fluid's.
+// its grid must have the same cell layout as the fluid's. With `normal` and `plane`, a
+// point j is seen only from r_i with (r_i - r_j) . n_j > plane_j (see ghost_sides()).
 struct OtherPoints {
   const NeighbourGrid* grid = nullptr;
   PerAxis<const double*> r{};
+  PerAxis<const double*> normal{};
+  const double* plane = nullptr;
 };
 
 // Calls body(i, fluid_neighbours, ghost_neighbours, partial) for every point i of
@@ -65,7 +73,8 @@ std::vector<double> for_each_particle(const NeighbourGrid& grid, const PerAxis<c
             continue;
           block.gather(grid, static_cast<int>(c), r);
           if (ghosts.grid)
-            ghost_block.gather(*ghosts.grid, static_cast<int>(c), ghosts.r);
+            ghost_block.gather(*ghosts.grid, static_cast<int>(c), ghosts.r,
+                               ghosts.plane ? &ghosts : nullptr);
           for (std::int32_t k = first; k < last; ++k) {
             const std::int32_t i = grid.sorted()[k];
             block.neighbours_of(r[0][i], r[1][i], support2, list);

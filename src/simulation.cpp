@@ -5,6 +5,7 @@
 #include "density_gradient.hpp"
 #include "fluid_rhs.hpp"
 #include "parallel.hpp"
+#include "phase_clock.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -38,6 +39,7 @@ Simulation::Simulation(const Case& c, FluidParticles particles, std::vector<Soli
       tracker_interpolation_(c.domain, scheme_.kernel.support(), grid_pad(c)),
       grid_(c.domain, scheme_.kernel.support(), grid_pad(c)) {
   ghosts_.layout(solids_, c.fluid.rho0 * c.resolution.dx * c.resolution.dx);
+  ghost_sight_planes_ = ghosts_.sight_planes(c.h());
   TrackerSeeds seeds = seed_trackers(c, solids_);
   layout_ = StateLayout(particles.size(), seeds.size());
   tracker_bands_ = std::move(seeds.band);
@@ -64,9 +66,11 @@ void Simulation::evaluate(double t, const std::vector<double>& y_flat,
   const std::size_t n = layout_.fluid();
   const StateView<const double> y(layout_, y_flat.data());
   const StateView<double> dydt(layout_, dydt_flat.data());
+  PhaseClock clock;
   fields_.update_position(case_.domain, y.r, n);
   grid_.build({fields_.position[0].data(), fields_.position[1].data()}, n);
   fields_.update_pressure_and_volume(scheme_, y.rho, mass_.data(), n);
+  phases_.grid += clock.lap();
   OtherPoints& ghost_points = ghost_points_;
   ghost_points = OtherPoints{};
   if (ghosts_.size() > 0) {
@@ -75,20 +79,26 @@ void Simulation::evaluate(double t, const std::vector<double>& y_flat,
       states_[s] = rigid_state(solids_[s].motion, t);
     ghosts_.place(solids_, states_, case_.domain);
     ghost_points.r = {ghosts_.position[0].data(), ghosts_.position[1].data()};
+    ghost_points.normal = {ghosts_.normal[0].data(), ghosts_.normal[1].data()};
+    ghost_points.plane = ghost_sight_planes_.data();
     ghost_grid_.build(ghost_points.r, ghosts_.size());
     ghost_points.grid = &ghost_grid_;
     const ExtensionCounts counts = extend_to_ghosts(scheme_, viscous_, grid_, y, fields_, ghosts_);
     extension_counts_.shepard += counts.shepard;
     extension_counts_.empty += counts.empty;
   }
+  phases_.ghosts += clock.lap();
   compute_density_gradient(scheme_, grid_, y.rho, fields_, ghost_points, ghosts_);
+  phases_.density_gradient += clock.lap();
   StagePowers powers = compute_fluid_rhs(scheme_, grid_, y, mass_.data(), fields_, ghost_points,
                                          ghosts_, solids_.size(), dydt);
+  phases_.rhs += clock.lap();
   if (layout_.trackers() > 0)
     tracker_interpolation_.velocity(
         scheme_.kernel, grid_, {fields_.position[0].data(), fields_.position[1].data()},
         {y.u[0], y.u[1]}, fields_.volume.data(), {y.tracker[0], y.tracker[1]}, layout_.trackers(),
         {dydt.tracker[0], dydt.tracker[1]});
+  phases_.trackers += clock.lap();
 
   last_powers_ = std::move(powers);
   const StagePowers& p = last_powers_;
@@ -103,6 +113,8 @@ void Simulation::evaluate(double t, const std::vector<double>& y_flat,
     sampled_row_ = make_row(t, y_flat, p);
   if (stage_observer_)
     stage_observer_(t, p);
+  phases_.ledger += clock.lap();
+  phases_.evaluate += clock.total();
 }
 
 LedgerRow Simulation::make_row(double t, const std::vector<double>& y_flat,
@@ -268,7 +280,10 @@ void Simulation::sort_by_cell() {
 }
 
 void Simulation::step(bool sample_ledger) {
+  PhaseClock clock;
+  const double evaluated = phases_.evaluate;
   sort_by_cell();
+  phases_.sort += clock.lap();
   sample_this_step_ = sample_ledger;
   const double dt = time_step_.dt;
   rk_.step(t_, dt, y_,
@@ -278,12 +293,15 @@ void Simulation::step(bool sample_ledger) {
   sample_this_step_ = false;
   ++step_;
   t_ = step_ * dt; // no drift of the stage times over long runs
+  // The Runge-Kutta combinations of the stages: what rk_.step did besides evaluating.
+  phases_.update += clock.lap() - (phases_.evaluate - evaluated);
   check_finite();
   if (layout_.trackers() > 0) {
     StateView<double> y(layout_, y_.data());
     tracker_projections_ += static_cast<long>(keep_trackers_in_fluid(
         case_.domain, solids_, solid_states(), {y.tracker[0], y.tracker[1]}, layout_.trackers()));
   }
+  phases_.checks += clock.lap();
 }
 
 void Simulation::check_finite() const {

@@ -46,6 +46,18 @@ struct SimulationSnapshot {
   long stages_evaluated = 0;
 };
 
+// Wall time spent in each phase of the stages and steps so far [s], for the benchmark:
+// the grid (wrapped positions, cell grid, p and V), the ghosts (placement, grid and
+// the extension of eq. 3-5), the density gradient, the right-hand side with the
+// ledger's pair sums in it, the trackers' velocities, the ledger's own bookkeeping
+// (residuals, sampled rows), the reordering by cell, the Runge-Kutta combinations
+// and the end-of-step checks (finite values, trackers out of bodies).
+struct PhaseTimes {
+  double grid = 0, ghosts = 0, density_gradient = 0, rhs = 0, trackers = 0, ledger = 0;
+  double sort = 0, update = 0, checks = 0;
+  double evaluate = 0; // the first six together
+};
+
 class Simulation {
 public:
   // solids: the bodies with their motion, then the walls (geometry/ lays out ghosts).
@@ -124,6 +136,8 @@ public:
     stage_observer_ = std::move(observer);
   }
   long stages_evaluated() const { return stages_evaluated_; }
+  const PhaseTimes& phase_times() const { return phases_; }
+  void reset_phase_times() { phases_ = PhaseTimes{}; }
 
 private:
   Case case_;
@@ -131,6 +145,7 @@ private:
   ViscousExtension viscous_;
   std::vector<Solid> solids_;
   GhostParticles ghosts_;
+  std::vector<double> ghost_sight_planes_; // OtherPoints::plane of the ghosts
   NeighbourGrid ghost_grid_;
   ExtensionCounts extension_counts_;
   TimeStep time_step_;
@@ -160,6 +175,7 @@ private:
   double max_identity_residual_ = 0.0;
   double max_eq17_residual_ = 0.0;
   long stages_evaluated_ = 0;
+  PhaseTimes phases_;
 
   void evaluate(double t, const std::vector<double>& y, std::vector<double>& dydt, int stage);
   LedgerRow make_row(double t, const std::vector<double>& y, const StagePowers& p) const;
