@@ -1,3 +1,3 @@
 # Benchmarks: print figures, assert nothing.
-add_executable(deltasph-bench deltasph_bench.cpp)
-target_link_libraries(deltasph-bench PRIVATE deltasph_core)
+add_executable(deltasph-bench deltasph_bench.cpp case_bench.cpp)
+target_link_libraries(deltasph-bench PRIVATE deltasph_io deltasph_geometry deltasph_core)

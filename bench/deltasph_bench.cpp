@@ -1,5 +1,7 @@
-// deltasph-bench: times the fluid right-hand side on a perturbed periodic lattice
-// and prints one JSON line per thread count. It asserts nothing.
+// deltasph-bench: times the fluid right-hand side on a perturbed periodic lattice, or
+// with --case the whole step of a case, and prints one JSON line per thread count. It
+// asserts nothing.
+#include "case_bench.hpp"
 #include "initial_conditions.hpp"
 #include "parallel.hpp"
 #include "simulation.hpp"
@@ -17,14 +19,16 @@ using namespace dsph;
 namespace {
 
 void usage() {
-  std::fputs("usage: deltasph-bench [--particles N] [--threads T] [--repeat R]\n"
+  std::fputs("usage: deltasph-bench [--case CASE.toml] [--particles N] [--threads T] [--repeat R]\n"
              "  times the delta-SPH right-hand side (both passes over the neighbours and\n"
              "  the ledger powers) on a perturbed periodic lattice of about N particles;\n"
-             "  without --threads it runs with 1 and with 2 threads.\n",
+             "  with --case, R whole steps of the case (fluid, ghost extension, trackers,\n"
+             "  ledger) at the resolution that gives about N fluid particles, with the\n"
+             "  share of each phase; without --threads it runs with 1 and with 2 threads.\n",
              stderr);
 }
 
-void bench(long particles, int threads, int repeat) {
+void bench_lattice(long particles, int threads, int repeat) {
   set_thread_count(threads);
   const long side = std::max(16L, std::lround(std::sqrt(static_cast<double>(particles))));
   Case c;
@@ -59,9 +63,12 @@ int main(int argc, char** argv) {
   long particles = 100000;
   int threads = 0;
   int repeat = 0;
+  std::string case_path;
   for (int k = 1; k < argc; ++k) {
     const std::string a = argv[k];
-    if ((a == "--particles" || a == "--threads" || a == "--repeat") && k + 1 < argc) {
+    if (a == "--case" && k + 1 < argc) {
+      case_path = argv[++k];
+    } else if ((a == "--particles" || a == "--threads" || a == "--repeat") && k + 1 < argc) {
       const long v = std::atol(argv[++k]);
       if (v < 1) {
         usage();
@@ -79,11 +86,19 @@ int main(int argc, char** argv) {
     }
   }
   if (repeat == 0)
-    repeat = static_cast<int>(std::max(3L, 2000000L / particles));
-  if (threads > 0)
-    bench(particles, threads, repeat);
-  else
-    for (int t : {1, 2})
-      bench(particles, t, repeat);
+    repeat = static_cast<int>(std::max(3L, (case_path.empty() ? 2000000L : 500000L) / particles));
+  try {
+    const std::vector<int> counts =
+        threads > 0 ? std::vector<int>{threads} : std::vector<int>{1, 2};
+    for (int t : counts) {
+      if (case_path.empty())
+        bench_lattice(particles, t, repeat);
+      else
+        dsph::bench::bench_case(case_path, particles, t, repeat);
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "deltasph-bench: %s\n", e.what());
+    return 1;
+  }
   return 0;
 }

@@ -19,17 +19,19 @@ catch_discover_tests(core_tests TEST_PREFIX "core: ")
 if(NOT DELTASPH_SANITIZE)
   add_executable(physics_tests main.cpp test_taylor_green.cpp)
   target_link_libraries(physics_tests PRIVATE deltasph_core Catch2::Catch2)
-  catch_discover_tests(physics_tests TEST_PREFIX "physics: " PROPERTIES TIMEOUT 1200)
+  # The long runs use both cores (OpenMP); two of them side by side under ctest -j2 spin
+  # against each other, so each takes the whole machine.
+  catch_discover_tests(physics_tests TEST_PREFIX "physics: " PROPERTIES TIMEOUT 1200 PROCESSORS 2)
 endif()
 
 # Boundary physics: ghosts from geometry/, so not in the core-only build.
 if(NOT DELTASPH_SANITIZE AND NOT DELTASPH_CORE_ONLY)
   add_executable(boundary_tests main.cpp test_boundaries.cpp test_cylinder_case.cpp
-                                test_ledger_boundaries.cpp)
+                                test_ledger_boundaries.cpp test_paper_cases.cpp)
   target_link_libraries(boundary_tests PRIVATE deltasph_io deltasph_geometry deltasph_core
                                                Catch2::Catch2)
   target_compile_definitions(boundary_tests PRIVATE DELTASPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  catch_discover_tests(boundary_tests TEST_PREFIX "boundary: " PROPERTIES TIMEOUT 1200)
+  catch_discover_tests(boundary_tests TEST_PREFIX "boundary: " PROPERTIES TIMEOUT 1200 PROCESSORS 2)
 endif()
 
 if(NOT DELTASPH_CORE_ONLY)

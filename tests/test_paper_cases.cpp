@@ -1,0 +1,98 @@
+// The paper's two cases at low resolution: the moving cylinder over its start against
+// stored reference values, and the ellipse through its stop to tU/D = 25.
+#include "case_file.hpp"
+#include "geometry/case_scene.hpp"
+#include "initial_conditions.hpp"
+#include "simulation.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <iomanip>
+
+using namespace dsph;
+
+namespace {
+
+Simulation make_simulation(const Case& c) {
+  const geometry::Scene scene = geometry::build_scene(c);
+  return Simulation(c, initial_particles(c, scene.fluid), geometry::make_solids(c, scene));
+}
+
+} // namespace
+
+TEST_CASE("Regression: the cylinder at D/dx = 10 to tU/D = 3 gives the stored ledger") {
+  const io::LoadedCase loaded =
+      io::load_case(DELTASPH_SOURCE_DIR "/cases/cylinder.toml",
+                    {"resolution.D_over_dx=10", "time.end=3.0", "trackers.spacing=0.2"});
+  Simulation sim = make_simulation(loaded.data);
+  while (sim.step_index() < sim.time_step().steps)
+    sim.step();
+  const LedgerRow row = sim.current_row();
+  const BoundaryPowers& b = row.powers.boundary;
+  // Stored from this build (GCC 12, -O3 -march=x86-64-v2 -ffp-contract=off), bitwise
+  // the same for any thread count. A change to the scheme changes them: check the
+  // change's physics, then store the new values here with the reason in the commit.
+  const double tolerance = 1e-9; // relative; round-off drift only
+  INFO(std::setprecision(17) << "E_K " << row.energies.E_K << " E_C " << row.energies.E_C << " Q_V "
+                             << row.Q_V << " W_bf " << row.W_bf << " W_s " << row.W_s << " dW "
+                             << row.dW << " Ps_P " << b.Ps_P << " Pbf_V " << b.Pbf_V << " Fx_p "
+                             << row.powers.force[0].pressure[0]);
+  CHECK(row.energies.E_K == Approx(0.61572116000526367).epsilon(tolerance));
+  CHECK(row.energies.E_C == Approx(-0.11010906276416565).epsilon(tolerance));
+  CHECK(row.Q_V == Approx(0.26859572304061691).epsilon(tolerance));
+  CHECK(row.W_bf == Approx(1.3431284307866704).epsilon(tolerance));
+  CHECK(row.W_s == Approx(1.0810517508900621).epsilon(tolerance));
+  CHECK(row.dW == Approx(-0.26207667989660854).epsilon(tolerance));
+  CHECK(b.Ps_P == Approx(0.061673431306440776).epsilon(tolerance));
+  CHECK(b.Pbf_V == Approx(0.10859124380934437).epsilon(tolerance));
+  CHECK(row.powers.force[0].pressure[0] == Approx(0.25521015853790457).epsilon(tolerance));
+  CHECK(sim.max_relative_identity_residual() < 1e-10);
+  CHECK(sim.max_relative_eq17_residual() < 1e-10);
+}
+
+TEST_CASE("The ellipse at D/dx = 16 to tU/D = 25: no work after the stop, Ps_V decays") {
+  const io::LoadedCase loaded = io::load_case(DELTASPH_SOURCE_DIR "/cases/ellipse.toml",
+                                              {"resolution.D_over_dx=16", "trackers.spacing=0.2"});
+  const Case& c = loaded.data;
+  REQUIRE(c.time.end == 25.0);
+  Simulation sim = make_simulation(c);
+  double largest_Pbf_V_after_stop = 0.0, largest_power = 0.0;
+  double Ps_V_cruise = 0.0, Ps_V_early = 0.0, Ps_V_late = 0.0;
+  long n_cruise = 0, n_early = 0, n_late = 0;
+  while (sim.step_index() < sim.time_step().steps) {
+    const bool sample = sim.step_index() % 10 == 0;
+    REQUIRE_NOTHROW(sim.step(sample));
+    if (!sample)
+      continue;
+    const LedgerRow& row = sim.sampled_row();
+    const BoundaryPowers& b = row.powers.boundary;
+    largest_power = std::max(largest_power, row.powers.scale());
+    if (row.t > 15.0 && row.t < 18.0) {
+      Ps_V_cruise += std::abs(b.Ps_V);
+      ++n_cruise;
+    }
+    if (row.t > 19.0) {
+      largest_Pbf_V_after_stop = std::max(largest_Pbf_V_after_stop, std::abs(b.Pbf_V));
+      if (row.t < 20.0) {
+        Ps_V_early += std::abs(b.Ps_V);
+        ++n_early;
+      }
+      if (row.t > 24.0) {
+        Ps_V_late += std::abs(b.Ps_V);
+        ++n_late;
+      }
+    }
+  }
+  Ps_V_cruise /= n_cruise;
+  Ps_V_early /= n_early;
+  Ps_V_late /= n_late;
+  WARN("ellipse D/dx = 16: mean |Ps_V| cruise "
+       << Ps_V_cruise << ", tU/D in [19, 20] " << Ps_V_early << ", [24, 25] " << Ps_V_late
+       << "; largest |Pbf_V| after the stop " << largest_Pbf_V_after_stop);
+  CHECK(largest_Pbf_V_after_stop == 0.0); // u_B = 0 exactly once the body is at rest
+  // Measured: 0.082 over [19, 20], 0.0062 over [24, 25] (13 times less); 0.016 cruising.
+  CHECK(Ps_V_late < 0.2 * Ps_V_early);
+  CHECK(sim.max_relative_identity_residual() < 1e-10);
+  CHECK(sim.max_relative_eq17_residual() < 1e-10);
+}
