@@ -16,7 +16,7 @@ struct Series {
 };
 
 // Draws every series as a 2 px line on a white background, the index-th one in
-// series_colour(index) (dashed from the ninth on, see render/colours.hpp), with a legend
+// series_colour(index) (dashed from the tenth on, see render/colours.hpp), with a legend
 // at the top right, the title above, and axis titles that should carry units
 // ("t U/D [-]", "power [W/m]"). The axes fit all the data. A series with fewer than two
 // points is left out (a line needs two), legend included, but keeps its colour slot so

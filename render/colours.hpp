@@ -43,16 +43,18 @@ inline constexpr Rgb diverging_positive{180, 4, 38};
 inline constexpr Rgb not_a_number{0, 160, 0}; // a particle whose value is NaN
 
 // Chart series, in order: Okabe-Ito blue, vermillion, bluish green, reddish purple,
-// orange, sky blue, then brown and grey. Black is left to the axes and text, and yellow
-// out for its poor contrast on white. Series 9 and later reuse the colours with dashes.
-inline constexpr std::array<Rgb, 8> series{{{0, 114, 178},
+// orange, sky blue, then brown, grey and dark purple (nine: the ledger's power plot has
+// nine terms). Black is left to the axes and text, and yellow out for its poor contrast
+// on white. Series 10 and later reuse the colours with dashes.
+inline constexpr std::array<Rgb, 9> series{{{0, 114, 178},
                                             {213, 94, 0},
                                             {0, 158, 115},
                                             {204, 121, 167},
                                             {230, 159, 0},
                                             {86, 180, 233},
                                             {140, 86, 75},
-                                            {127, 127, 127}}};
+                                            {127, 127, 127},
+                                            {110, 40, 150}}};
 
 } // namespace colours
 

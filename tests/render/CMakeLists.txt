@@ -9,10 +9,11 @@ add_executable(render_tests
   test_chart.cpp
   test_colours_and_layout.cpp
   test_errors.cpp
+  test_ledger_plots.cpp
   test_particle_pictures.cpp
   test_timing.cpp)
 target_link_libraries(render_tests PRIVATE
-  deltasph_render Catch2::Catch2 VTK::CommonCore VTK::CommonDataModel VTK::IOImage)
+  deltasph_render deltasph_ledger_plots Catch2::Catch2 VTK::CommonCore VTK::CommonDataModel VTK::IOImage)
 deltasph_enable_rendering(render_tests)
 catch_discover_tests(render_tests TEST_PREFIX "render: "
   PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
