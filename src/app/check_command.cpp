@@ -8,6 +8,7 @@
 #include "initial_conditions.hpp"
 #include "output_frames.hpp"
 #include "time_step.hpp"
+#include "trackers.hpp"
 #include "vtk_series.hpp"
 
 #include <filesystem>
@@ -41,6 +42,10 @@ int check_command(const Options& options) {
               c.reference.L / c.resolution.dx);
   std::printf("  dt = %.6g s (%s limit; acoustic %.4g, viscous %.4g, body force %.4g)\n", ts.dt,
               ts.limited_by.c_str(), ts.acoustic, ts.viscous, ts.body_force);
+  if (c.trackers.enabled())
+    std::printf("  trackers: %zu (spacing %.4g m, %d bands)\n",
+                seed_trackers(c, geometry::make_solids(c, scene)).size(), c.trackers.spacing,
+                c.trackers.bands);
   std::printf("  steps: %ld to t = %.6g s\n", ts.steps, c.time.end);
   std::printf("  cost: %.3g particle-stage updates, about %.0f s on 2 cores\n", updates,
               updates / reference_updates_per_s);
