@@ -133,6 +133,15 @@ RunOutcome run_case(const io::LoadedCase& loaded, const std::filesystem::path& o
     record.png.resume(cp.run.png.next(), cp.run.png.last());
     record.checkpoint.resume(cp.run.checkpoint.next(), cp.run.checkpoint.last());
   }
+  if (restart) // the series go on in the folder that holds them
+    for (const auto& [name, frames] :
+         {std::pair<const char*, std::size_t>{"particles", record.particle_frames},
+          {"body", record.body_frames},
+          {"trackers", record.tracker_frames}})
+      if (frames > 0 && !std::filesystem::exists(out / (std::string(name) + ".pvd")))
+        throw InputError(restart->file.string() + ": " + (out / name).string() +
+                         ".pvd is missing: a restart continues the run in its own folder (the "
+                         "one that holds checkpoints/); give it with --out, or copy it first");
   std::filesystem::create_directories(out);
   write_file_atomically((out / "case.toml").string(), loaded.resolved_toml);
   std::fprintf(stderr,

@@ -63,6 +63,12 @@ test $? -eq 1 || fail "a checkpoint of another case was not refused with 1"
 grep -q "another case" "$work/bad.log" || fail "no 'another case' in: $(cat "$work/bad.log")"
 cat "$work/bad.log"
 
+# Restarting into a folder without the run's series is refused before anything is written.
+"$app" run --restart "$work/whole/checkpoints/$mid" --out "$work/elsewhere" 2>"$work/bad.log"
+test $? -eq 1 || fail "a restart into another folder was not refused with 1"
+grep -q "particles.pvd is missing" "$work/bad.log" || fail "no reason in: $(cat "$work/bad.log")"
+test ! -e "$work/elsewhere" || fail "the refused restart wrote into $work/elsewhere"
+
 # SIGTERM after the first checkpoint: exit 143, a checkpoint, then a restart that ends
 # with the files of the uninterrupted run.
 # shellcheck disable=SC2086
