@@ -216,21 +216,12 @@ Simulation::Penetration Simulation::particles_inside_bodies() const {
     const Solid& solid = solids_[s];
     if (solid.is_walls())
       continue;
-    // Bounding circle of the outline about the reference point, to skip most particles.
-    double radius2 = 0.0;
-    for (const Vec& v : solid.outline)
-      radius2 = std::max(radius2, v.squaredNorm());
-    const Vec centre = solid.reference_point + states[s].position;
-    for (std::size_t i = 0; i < layout_.fluid(); ++i) {
-      Vec x(y.r[0][i], y.r[1][i]);
-      for (int a = 0; a < dim; ++a)
-        x[a] = centre[a] + case_.domain.displacement(a, case_.domain.wrap(a, x[a]),
-                                                     case_.domain.wrap(a, centre[a]));
-      if ((x - centre).squaredNorm() <= radius2 && inside_outline(solid, states[s], x)) {
+    const BodyInterior interior(solid, states[s], case_.domain);
+    for (std::size_t i = 0; i < layout_.fluid(); ++i)
+      if (const std::optional<Vec> x = interior.contains(Vec(y.r[0][i], y.r[1][i]))) {
         ++inside.count;
-        inside.max_depth = std::max(inside.max_depth, distance_to_outline(solid, states[s], x));
+        inside.max_depth = std::max(inside.max_depth, distance_to_outline(solid, states[s], *x));
       }
-    }
   }
   return inside;
 }

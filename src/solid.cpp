@@ -49,4 +49,20 @@ double distance_to_outline(const Solid& s, const RigidState& state, const Vec& x
   return (x - nearest_point_on_outline(s, state, x)).norm();
 }
 
+BodyInterior::BodyInterior(const Solid& s, const RigidState& state, const Domain& domain)
+    : solid_(s), state_(state), domain_(domain), centre_(s.reference_point + state.position) {
+  for (const Vec& v : s.outline)
+    radius2_ = std::max(radius2_, v.squaredNorm());
+}
+
+std::optional<Vec> BodyInterior::contains(const Vec& x) const {
+  Vec w;
+  for (int a = 0; a < dim; ++a)
+    w[a] = centre_[a] + domain_.displacement(a, domain_.wrap(a, x[a]), domain_.wrap(a, centre_[a]));
+  if (solid_.is_walls() || (w - centre_).squaredNorm() > radius2_ ||
+      !inside_outline(solid_, state_, w))
+    return std::nullopt;
+  return w;
+}
+
 } // namespace dsph

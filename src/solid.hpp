@@ -4,6 +4,9 @@
 
 #include "body_motion.hpp"
 #include "dimension.hpp"
+#include "domain.hpp"
+
+#include <optional>
 
 #include <string>
 #include <vector>
@@ -28,5 +31,22 @@ bool inside_outline(const Solid& s, const RigidState& state, const Vec& x);
 Vec nearest_point_on_outline(const Solid& s, const RigidState& state, const Vec& x);
 // Distance from the world point x to the solid's outline at the given rigid state.
 double distance_to_outline(const Solid& s, const RigidState& state, const Vec& x);
+
+// The inside test of one solid at one rigid state for many points: the point's periodic
+// image nearest to the body, then the outline's bounding circle about the reference
+// point, then the winding number only for the few points within it.
+class BodyInterior {
+public:
+  BodyInterior(const Solid& s, const RigidState& state, const Domain& domain);
+  // The image of x nearest to the body, if it lies inside the outline.
+  std::optional<Vec> contains(const Vec& x) const;
+
+private:
+  const Solid& solid_;
+  const RigidState& state_;
+  const Domain& domain_;
+  Vec centre_;
+  double radius2_ = 0.0;
+};
 
 } // namespace dsph

@@ -17,12 +17,15 @@ TrackerSeeds seed_trackers(const Case& c, const std::vector<Solid>& solids) {
   const Vec size = c.trackers.hi - c.trackers.lo;
   const long nx = std::max(1L, std::lround(std::floor(size[0] / s)));
   const long ny = std::max(1L, std::lround(std::floor(size[1] / s)));
+  const std::vector<RigidState> start(solids.size()); // every solid at its t = 0 place
+  std::vector<BodyInterior> bodies;
+  for (std::size_t b = 0; b < solids.size(); ++b)
+    bodies.emplace_back(solids[b], start[b], c.domain);
   for (long j = 0; j < ny; ++j) {
     for (long i = 0; i < nx; ++i) {
       const Vec x = c.trackers.lo + Vec((i + 0.5) * s, (j + 0.5) * s);
-      const bool in_body = std::any_of(solids.begin(), solids.end(), [&](const Solid& b) {
-        return !b.is_walls() && inside_outline(b, rigid_state(b.motion, 0.0), x);
-      });
+      const bool in_body = std::any_of(bodies.begin(), bodies.end(),
+                                       [&](const BodyInterior& b) { return b.contains(x); });
       if (in_body)
         continue;
       for (int a = 0; a < dim; ++a)
@@ -81,11 +84,9 @@ std::size_t TrackerInterpolation::memory_bytes() const {
 std::size_t keep_trackers_in_fluid(const Domain& domain, const std::vector<Solid>& solids,
                                    const std::vector<RigidState>& states, const PerAxis<double*>& x,
                                    std::size_t count) {
-  // Bounding circle of each outline about its reference point, to skip most trackers.
-  std::vector<double> radius2(solids.size(), 0.0);
-  for (std::size_t s = 0; s < solids.size(); ++s)
-    for (const Vec& v : solids[s].outline)
-      radius2[s] = std::max(radius2[s], v.squaredNorm());
+  std::vector<BodyInterior> bodies;
+  for (std::size_t b = 0; b < solids.size(); ++b)
+    bodies.emplace_back(solids[b], states[b], domain);
   std::size_t moved = 0;
   for (std::size_t k = 0; k < count; ++k) {
     Vec p(x[0][k], x[1][k]);
@@ -97,20 +98,11 @@ std::size_t keep_trackers_in_fluid(const Domain& domain, const std::vector<Solid
       changed = changed || q != p[a];
       p[a] = q;
     }
-    for (std::size_t s = 0; s < solids.size(); ++s) {
-      const Solid& b = solids[s];
-      if (b.is_walls())
-        continue;
-      // Bodies are tested at the wrapped position nearest to their reference point.
-      const Vec centre = b.reference_point + states[s].position;
-      Vec w = p;
-      for (int a = 0; a < dim; ++a)
-        w[a] = centre[a] + domain.displacement(a, domain.wrap(a, p[a]), domain.wrap(a, centre[a]));
-      if ((w - centre).squaredNorm() <= radius2[s] && inside_outline(b, states[s], w)) {
-        p += nearest_point_on_outline(b, states[s], w) - w;
+    for (std::size_t b = 0; b < solids.size(); ++b)
+      if (const std::optional<Vec> w = bodies[b].contains(p)) {
+        p += nearest_point_on_outline(solids[b], states[b], *w) - *w;
         changed = true;
       }
-    }
     if (changed) {
       ++moved;
       for (int a = 0; a < dim; ++a)

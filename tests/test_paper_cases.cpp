@@ -58,7 +58,7 @@ TEST_CASE("The ellipse at D/dx = 16 to tU/D = 25: no work after the stop, Ps_V d
   REQUIRE(c.time.end == 25.0);
   Simulation sim = make_simulation(c);
   double largest_Pbf_V_after_stop = 0.0, largest_power = 0.0;
-  double Ps_V_cruise = 0.0, Ps_V_early = 0.0, Ps_V_late = 0.0;
+  double Ps_V_cruise = 0.0, Pbf_V_cruise = 0.0, Ps_V_early = 0.0, Ps_V_late = 0.0;
   long n_cruise = 0, n_early = 0, n_late = 0;
   while (sim.step_index() < sim.time_step().steps) {
     const bool sample = sim.step_index() % 10 == 0;
@@ -70,6 +70,7 @@ TEST_CASE("The ellipse at D/dx = 16 to tU/D = 25: no work after the stop, Ps_V d
     largest_power = std::max(largest_power, row.powers.scale());
     if (row.t > 15.0 && row.t < 18.0) {
       Ps_V_cruise += std::abs(b.Ps_V);
+      Pbf_V_cruise += b.Pbf_V;
       ++n_cruise;
     }
     if (row.t > 19.0) {
@@ -85,12 +86,16 @@ TEST_CASE("The ellipse at D/dx = 16 to tU/D = 25: no work after the stop, Ps_V d
     }
   }
   Ps_V_cruise /= n_cruise;
+  Pbf_V_cruise /= n_cruise;
   Ps_V_early /= n_early;
   Ps_V_late /= n_late;
   WARN("ellipse D/dx = 16: mean |Ps_V| cruise "
        << Ps_V_cruise << ", tU/D in [19, 20] " << Ps_V_early << ", [24, 25] " << Ps_V_late
        << "; largest |Pbf_V| after the stop " << largest_Pbf_V_after_stop);
-  CHECK(largest_Pbf_V_after_stop == 0.0); // u_B = 0 exactly once the body is at rest
+  // While the body moves it does viscous work (measured 0.135 W/m cruising); once at
+  // rest u_B = 0 exactly, and so is Pbf_V.
+  CHECK(Pbf_V_cruise > 0.05);
+  CHECK(largest_Pbf_V_after_stop == 0.0);
   // Measured: 0.082 over [19, 20], 0.0062 over [24, 25] (13 times less); 0.016 cruising.
   CHECK(Ps_V_late < 0.2 * Ps_V_early);
   CHECK(sim.max_relative_identity_residual() < 1e-10);

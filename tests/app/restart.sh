@@ -43,7 +43,10 @@ cp -r "$work/whole" "$work/again"
   fail "restart: $(tail -3 "$work/again.log")"
 grep -q "restarting from" "$work/again.log" || fail "no restart message"
 same_outputs "$work/whole" "$work/again"
-grep -q '"restarted_from_step"' "$work/again/summary.json" || fail "summary does not say restarted"
+# It went on from the checkpoint's step, not from the start (checkpoint_NNNNNN.h5).
+step=$(echo "$mid" | sed 's/checkpoint_0*\([0-9][0-9]*\)\.h5/\1/')
+grep -q "\"restarted_from_step\": $step," "$work/again/summary.json" ||
+  fail "summary does not say restarted from step $step"
 echo "restart from $mid: outputs identical"
 
 # A truncated checkpoint and one with a flipped byte are refused with exit 1.
