@@ -21,4 +21,6 @@ add_library(deltasph_core
 target_include_directories(deltasph_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(deltasph_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 target_compile_definitions(deltasph_core PUBLIC DELTASPH_VERSION="${PROJECT_VERSION}")
-target_compile_options(deltasph_core PRIVATE $<$<CONFIG:Release>:-O3 -march=x86-64-v2 -ffp-contract=off>)
+set(DELTASPH_ARCH_FLAGS "-march=x86-64-v2" CACHE STRING "instruction-set flags of the core's Release build")
+separate_arguments(arch_flags UNIX_COMMAND "${DELTASPH_ARCH_FLAGS}")
+target_compile_options(deltasph_core PRIVATE $<$<CONFIG:Release>:-O3 ${arch_flags} -ffp-contract=off>)

@@ -33,14 +33,15 @@ void add_neighbours(const WendlandC2& kernel, const NeighbourList& nb, const dou
 
 void compute_density_gradient(const SchemeParameters& scheme, const NeighbourGrid& grid,
                               const double* rho, FluidFields& fields,
-                              const OtherPoints& ghost_points, const GhostParticles& ghosts) {
+                              const OtherPoints& ghost_points, const GhostParticles& ghosts,
+                              NeighbourLists* lists) {
   const WendlandC2 kernel = scheme.kernel;
   const PerAxis<const double*> r{fields.position[0].data(), fields.position[1].data()};
   const double* V = fields.volume.data();
   double* grad_x = fields.density_gradient[0].data();
   double* grad_y = fields.density_gradient[1].data();
   for_each_particle(
-      grid, r, ghost_points, 0,
+      grid, r, ghost_points, lists, NeighbourLists::Use::record, 0,
       [&](std::int32_t i, const NeighbourList& fluid, const NeighbourList& ghost, double*) {
         Mat moment = Mat::Zero();
         Vec raw = Vec::Zero();

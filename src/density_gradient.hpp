@@ -12,10 +12,12 @@ namespace dsph {
 
 // Fills fields.density_gradient for every fluid particle; ghosts (their grid in
 // ghost_points, may be empty) enter with rho_g and V_g. Where the matrix is singular
-// (isolated particles) the plain sum is kept.
+// (isolated particles) the plain sum is kept. With `lists`, the neighbour lists it
+// finds are kept there for compute_fluid_rhs.
 void compute_density_gradient(const SchemeParameters& scheme, const NeighbourGrid& grid,
                               const double* rho, FluidFields& fields,
-                              const OtherPoints& ghost_points, const GhostParticles& ghosts);
+                              const OtherPoints& ghost_points, const GhostParticles& ghosts,
+                              NeighbourLists* lists = nullptr);
 
 // The renormalisation matrix inverse applied to a raw gradient sum; exposed for tests.
 Vec renormalise(const Mat& moment, const Vec& raw);

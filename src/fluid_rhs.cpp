@@ -44,7 +44,7 @@ StagePowers compute_fluid_rhs(const SchemeParameters& scheme, const NeighbourGri
                               const StateView<const double>& y, const double* mass,
                               const FluidFields& fields, const OtherPoints& ghost_points,
                               const GhostParticles& ghosts, std::size_t solid_count,
-                              const StateView<double>& dydt) {
+                              const StateView<double>& dydt, NeighbourLists* lists) {
   const WendlandC2 kernel = scheme.kernel;
   const PerAxis<const double*> r{fields.position[0].data(), fields.position[1].data()};
   const double* ux = y.u[0];
@@ -62,7 +62,7 @@ StagePowers compute_fluid_rhs(const SchemeParameters& scheme, const NeighbourGri
   const std::size_t slots = kFluidSlots + kSolidSlots * solid_count;
 
   const auto sums = for_each_particle(
-      grid, r, ghost_points, slots,
+      grid, r, ghost_points, lists, NeighbourLists::Use::replay, slots,
       [&](std::int32_t i, const NeighbourList& fluid, const NeighbourList& ghost, double* power) {
         const Vec ui(ux[i], uy[i]);
         const double rho_i = rho[i], p_i = p[i], V_i = V[i];

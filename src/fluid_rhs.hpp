@@ -15,11 +15,13 @@ namespace dsph {
 
 // Fills dydt (dr/dt, du/dt, drho/dt, and the derivatives of the ledger integrals)
 // for the fluid particles of `grid`; fields must hold pressure, volume and density
-// gradient, and the ghosts (of solid_count solids) their extended fields.
+// gradient, and the ghosts (of solid_count solids) their extended fields. With
+// `lists`, the neighbour lists kept by compute_density_gradient over the same grid
+// and ghosts are read instead of searched again.
 StagePowers compute_fluid_rhs(const SchemeParameters& scheme, const NeighbourGrid& grid,
                               const StateView<const double>& y, const double* mass,
                               const FluidFields& fields, const OtherPoints& ghost_points,
                               const GhostParticles& ghosts, std::size_t solid_count,
-                              const StateView<double>& dydt);
+                              const StateView<double>& dydt, NeighbourLists* lists = nullptr);
 
 } // namespace dsph

@@ -52,6 +52,7 @@ std::int32_t NeighbourGrid::cell_of(const Vec& x) const {
 void NeighbourGrid::build(const PerAxis<const double*>& r, std::size_t n) {
   // Points of open axes outside the padded range are clamped into the edge cells;
   // they are still found, just less efficiently.
+  ++builds_;
   cell_index_.resize(n);
   std::fill(cell_start_.begin(), cell_start_.end(), 0);
   for (std::size_t i = 0; i < n; ++i) {

@@ -5,6 +5,7 @@
 #include "dimension.hpp"
 #include "domain.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -35,6 +36,10 @@ public:
   // exists, with the shift that brings its points next to `cell` across a periodic side
   // (r_i - r_j = (x_i - x_j) - shift).
   template <class F> void for_each_block_cell(int cell, F&& f) const;
+  // The same cells in the same order, as runs of consecutive cells of one row that
+  // share a shift: f(first, last, shift_x, shift_y) with [first, last) positions in
+  // sorted(). A row gives one run, or two where it wraps across a periodic side.
+  template <class F> void for_each_block_run(int cell, F&& f) const;
   std::int32_t cell_of(const Vec& x) const;
   // Point indices sorted by cell: the permutation that orders points by cell.
   const std::vector<std::int32_t>& sorted() const { return sorted_; }
@@ -52,6 +57,9 @@ public:
            sizeof(std::int32_t);
   }
   double support() const { return support_; }
+  // How many times build() has run: a pass's results over the points are stale once
+  // this moves on.
+  long builds() const { return builds_; }
 
 private:
   Domain domain_;
@@ -64,15 +72,20 @@ private:
   std::vector<std::int32_t> sorted_;
   std::vector<std::int32_t> cell_index_;
   std::vector<std::int32_t> fill_;
+  long builds_ = 0;
 
   int axis_cell(int a, double x) const;
+  // Calls f(first, last, shift_x, shift_y) for each span [first, last) of consecutive
+  // cells of one row of the block around `cell`, in the order of for_each_block_cell.
+  template <class F> void for_each_block_span(int cell, F&& f) const;
 };
 
 static_assert(dim == 2, "NeighbourGrid::for_each_neighbour is written for 2D");
 
-template <class F> void NeighbourGrid::for_each_block_cell(int cell, F&& f) const {
-  const int cx = cell % ncell_[0];
-  const int cy = cell / ncell_[0];
+template <class F> void NeighbourGrid::for_each_block_span(int cell, F&& f) const {
+  const int nx = ncell_[0];
+  const int cx = cell % nx;
+  const int cy = cell / nx;
   for (int oy = -block_radius; oy <= block_radius; ++oy) {
     int ny = cy + oy;
     double sy = 0.0;
@@ -82,18 +95,32 @@ template <class F> void NeighbourGrid::for_each_block_cell(int cell, F&& f) cons
       sy = ny < 0 ? -domain_.length(1) : domain_.length(1);
       ny = (ny + ncell_[1]) % ncell_[1];
     }
-    for (int ox = -block_radius; ox <= block_radius; ++ox) {
-      int nx = cx + ox;
-      double sx = 0.0;
-      if (nx < 0 || nx >= ncell_[0]) {
-        if (!domain_.periodic[0])
-          continue;
-        sx = nx < 0 ? -domain_.length(0) : domain_.length(0);
-        nx = (nx + ncell_[0]) % ncell_[0];
-      }
-      f(ny * ncell_[0] + nx, sx, sy);
+    const int row = ny * nx;
+    const int lo = cx - block_radius;
+    const int hi = cx + block_radius; // inclusive; a periodic row has at least 6 cells
+    if (!domain_.periodic[0]) {
+      f(row + std::max(lo, 0), row + std::min(hi, nx - 1) + 1, 0.0, sy);
+      continue;
     }
+    if (lo < 0) // cells lo + nx .. nx - 1, seen across the low side
+      f(row + lo + nx, row + nx, -domain_.length(0), sy);
+    f(row + std::max(lo, 0), row + std::min(hi, nx - 1) + 1, 0.0, sy);
+    if (hi >= nx) // cells 0 .. hi - nx, seen across the high side
+      f(row, row + hi - nx + 1, domain_.length(0), sy);
   }
+}
+
+template <class F> void NeighbourGrid::for_each_block_cell(int cell, F&& f) const {
+  for_each_block_span(cell, [&](int first, int last, double sx, double sy) {
+    for (int c = first; c < last; ++c)
+      f(c, sx, sy);
+  });
+}
+
+template <class F> void NeighbourGrid::for_each_block_run(int cell, F&& f) const {
+  for_each_block_span(cell, [&](int first, int last, double sx, double sy) {
+    f(cell_start_[first], cell_start_[last], sx, sy);
+  });
 }
 
 template <class F>

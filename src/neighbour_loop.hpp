@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace dsph {
@@ -23,12 +24,18 @@ struct NeighbourList {
   const double* r2 = nullptr;
 };
 
-// The points of the block of cells around one cell, with the periodic shift of each
-// cell, so that r_i - r_j = (x_i - x_j) - shift exactly as the grid computes it.
+// The points of the block of cells around one cell, in runs of slots that share a
+// periodic shift, so that r_i - r_j = (x_i - x_j) - shift exactly as the grid
+// computes it.
 struct CellBlock {
+  struct Run {
+    std::size_t end; // the run is [previous run's end, end)
+    double shift_x, shift_y;
+  };
   std::vector<std::int32_t> index;
-  std::vector<double> x, y, shift_x, shift_y;
+  std::vector<double> x, y;
   std::vector<double> normal_x, normal_y, plane; // with gather(..., side) only
+  std::vector<Run> runs;
   std::size_t size = 0;
   bool sided = false; // neighbours only on the side of their plane (OtherPoints)
   // Scratch for the displacements of every point of the block from one particle.
@@ -40,6 +47,55 @@ struct CellBlock {
               const struct OtherPoints* sides = nullptr);
   // Fills the neighbours of the point (xi, yi) within the support (r2 > 0).
   void neighbours_of(double xi, double yi, double support2, NeighbourList& out) const;
+  // The 64-bit words of a mask with one bit per slot of this block.
+  std::size_t mask_words() const { return (size + 63) / 64; }
+  // Sets the bits of the list's slots in `mask` (mask_words() words).
+  static void mark(const NeighbourList& list, std::size_t words, std::uint64_t* mask);
+  // Fills the neighbours of (xi, yi) from the mask of slots neighbours_of found for
+  // it: the same list with the same displacements, bit for bit, without the search.
+  void listed_neighbours(double xi, double yi, const std::uint64_t* mask, NeighbourList& out) const;
+
+private:
+  // Sizes the scratch and `out` for this block and points `out` at them.
+  void make_room(NeighbourList& out) const;
+};
+
+// The neighbour lists found by one pass over a grid, kept for the next pass over the
+// same points (the density gradient records them, the right-hand side replays them):
+// per chunk of cells, for each particle a mask over the slots of its cell's fluid
+// block and one over its ghost block, one bit per slot (about 16 bytes a particle
+// for the 110 or so points of a fluid block).
+class NeighbourLists {
+public:
+  enum class Use { search, record, replay };
+
+  // Starts a record over `grid` and the ghosts' grid (may be null), in `chunks` chunks.
+  void start_record(const NeighbourGrid& grid, const NeighbourGrid* ghosts, std::size_t chunks) {
+    chunk_.resize(chunks);
+    recorded_ = {&grid, grid.builds(), ghosts, ghosts ? ghosts->builds() : 0};
+  }
+  // Whether the lists were recorded over these grids as they are now built.
+  bool recorded_over(const NeighbourGrid& grid, const NeighbourGrid* ghosts) const {
+    return recorded_.grid == &grid && recorded_.grid_builds == grid.builds() &&
+           recorded_.ghosts == ghosts && (!ghosts || recorded_.ghost_builds == ghosts->builds());
+  }
+  std::vector<std::uint64_t>& chunk(std::size_t c) { return chunk_[c]; }
+  std::size_t memory_bytes() const {
+    std::size_t bytes = 0;
+    for (const auto& c : chunk_)
+      bytes += c.capacity() * sizeof(std::uint64_t);
+    return bytes;
+  }
+
+private:
+  struct Grids {
+    const NeighbourGrid* grid = nullptr;
+    long grid_builds = 0;
+    const NeighbourGrid* ghosts = nullptr;
+    long ghost_builds = 0;
+  };
+  std::vector<std::vector<std::uint64_t>> chunk_;
+  Grids recorded_;
 };
 
 // The points of a second grid (the ghosts) that a pass visits beside the fluid;
@@ -55,18 +111,35 @@ struct OtherPoints {
 // Calls body(i, fluid_neighbours, ghost_neighbours, partial) for every point i of
 // `grid`, cell by cell, with its neighbours among the points of `grid` and of
 // `ghosts`; `partial` holds `slots` doubles, and the partial sums are added in a fixed
-// order, so the result is the same for any thread count.
+// order, so the result is the same for any thread count. With Use::record the lists
+// are kept in `lists`; Use::replay reads them back where they were recorded over the
+// same grids as built now (and searches otherwise). The points must not have moved
+// since the grids were built.
 template <class Body>
 std::vector<double> for_each_particle(const NeighbourGrid& grid, const PerAxis<const double*>& r,
-                                      const OtherPoints& ghosts, std::size_t slots, Body&& body) {
+                                      const OtherPoints& ghosts, NeighbourLists* lists,
+                                      NeighbourLists::Use use, std::size_t slots, Body&& body) {
+  using Use = NeighbourLists::Use;
+  constexpr std::ptrdiff_t cells_per_chunk = 64;
   const std::ptrdiff_t cells = static_cast<std::ptrdiff_t>(grid.cell_count());
   const double support2 = grid.support() * grid.support();
+  if (!lists || (use == Use::replay && !lists->recorded_over(grid, ghosts.grid)))
+    use = Use::search;
+  if (use == Use::record)
+    lists->start_record(grid, ghosts.grid,
+                        static_cast<std::size_t>((cells + cells_per_chunk - 1) / cells_per_chunk));
   return deterministic_sum(
       cells, slots,
       [&](std::ptrdiff_t begin, std::ptrdiff_t end, double* partial) {
         // Kept per thread between chunks and passes: no allocation in a step once warm.
         thread_local CellBlock block, ghost_block;
         thread_local NeighbourList list, ghost_list;
+        // The chunk's record: written from its start by a record (its size only grows,
+        // so a warm record allocates nothing), read from its start by a replay.
+        std::vector<std::uint64_t>* kept =
+            use == Use::search ? nullptr
+                               : &lists->chunk(static_cast<std::size_t>(begin / cells_per_chunk));
+        std::size_t used = 0;
         for (std::ptrdiff_t c = begin; c < end; ++c) {
           const auto [first, last] = grid.cell_range(static_cast<int>(c));
           if (first == last)
@@ -75,15 +148,46 @@ std::vector<double> for_each_particle(const NeighbourGrid& grid, const PerAxis<c
           if (ghosts.grid)
             ghost_block.gather(*ghosts.grid, static_cast<int>(c), ghosts.r,
                                ghosts.plane ? &ghosts : nullptr);
+          else
+            ghost_block.size = 0;
+          const std::size_t fluid_words = block.mask_words();
+          const std::size_t ghost_words = ghost_block.mask_words();
+          if (use == Use::record) {
+            const std::size_t need =
+                used + static_cast<std::size_t>(last - first) * (fluid_words + ghost_words);
+            if (kept->size() < need)
+              kept->resize(need + need / 8);
+          }
           for (std::int32_t k = first; k < last; ++k) {
             const std::int32_t i = grid.sorted()[k];
-            block.neighbours_of(r[0][i], r[1][i], support2, list);
-            ghost_block.neighbours_of(r[0][i], r[1][i], support2, ghost_list);
+            if (use == Use::replay) {
+              block.listed_neighbours(r[0][i], r[1][i], kept->data() + used, list);
+              used += fluid_words;
+              ghost_block.listed_neighbours(r[0][i], r[1][i], kept->data() + used, ghost_list);
+              used += ghost_words;
+            } else {
+              block.neighbours_of(r[0][i], r[1][i], support2, list);
+              ghost_block.neighbours_of(r[0][i], r[1][i], support2, ghost_list);
+              if (use == Use::record) {
+                CellBlock::mark(list, fluid_words, kept->data() + used);
+                used += fluid_words;
+                CellBlock::mark(ghost_list, ghost_words, kept->data() + used);
+                used += ghost_words;
+              }
+            }
             body(i, list, ghost_list, partial);
           }
         }
       },
-      64);
+      cells_per_chunk);
+}
+
+// The same loop with a fresh search for every particle.
+template <class Body>
+std::vector<double> for_each_particle(const NeighbourGrid& grid, const PerAxis<const double*>& r,
+                                      const OtherPoints& ghosts, std::size_t slots, Body&& body) {
+  return for_each_particle(grid, r, ghosts, nullptr, NeighbourLists::Use::search, slots,
+                           std::forward<Body>(body));
 }
 
 } // namespace dsph

@@ -88,10 +88,11 @@ void Simulation::evaluate(double t, const std::vector<double>& y_flat,
     extension_counts_.empty += counts.empty;
   }
   phases_.ghosts += clock.lap();
-  compute_density_gradient(scheme_, grid_, y.rho, fields_, ghost_points, ghosts_);
+  compute_density_gradient(scheme_, grid_, y.rho, fields_, ghost_points, ghosts_,
+                           &neighbour_lists_);
   phases_.density_gradient += clock.lap();
   StagePowers powers = compute_fluid_rhs(scheme_, grid_, y, mass_.data(), fields_, ghost_points,
-                                         ghosts_, solids_.size(), dydt);
+                                         ghosts_, solids_.size(), dydt, &neighbour_lists_);
   phases_.rhs += clock.lap();
   if (layout_.trackers() > 0)
     tracker_interpolation_.velocity(
@@ -232,7 +233,8 @@ std::size_t Simulation::memory_bytes() const {
   total += bytes(fields_.pressure) + bytes(fields_.volume);
   for (int a = 0; a < dim; ++a)
     total += bytes(fields_.position[a]) + bytes(fields_.density_gradient[a]);
-  return total + grid_.memory_bytes() + tracker_interpolation_.memory_bytes();
+  return total + grid_.memory_bytes() + tracker_interpolation_.memory_bytes() +
+         neighbour_lists_.memory_bytes();
 }
 
 std::size_t Simulation::pair_count() {

@@ -9,6 +9,7 @@
 #include "initial_conditions.hpp"
 #include "ledger.hpp"
 #include "neighbour_grid.hpp"
+#include "neighbour_loop.hpp"
 #include "runge_kutta.hpp"
 #include "scheme.hpp"
 #include "solid.hpp"
@@ -163,6 +164,7 @@ private:
   OutputFields output_;
   FluidFields fields_;
   NeighbourGrid grid_;
+  NeighbourLists neighbour_lists_; // found by the density gradient, read by the RHS
   RungeKutta4 rk_;
   Energies initial_;
   double t_ = 0.0;

@@ -6,6 +6,7 @@ add_executable(core_tests
   main.cpp
   test_kernel.cpp
   test_neighbour_grid.cpp
+  test_neighbour_loop.cpp
   test_pair_terms.cpp
   test_fluid_ledger.cpp
   test_body_motion.cpp
