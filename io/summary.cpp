@@ -17,6 +17,14 @@ void write_summary(const std::filesystem::path& path, const RunSummary& s) {
   j["dt_s"] = s.dt;
   j["end_time_s"] = s.end_time;
   j["wall_time_s"] = s.wall_time_s;
+  const OutputTimes& o = s.output_times;
+  j["output_wall_time_s"] = {
+      {"frames", o.frames_s},
+      {"pictures", o.pictures_s},
+      {"checkpoints", o.checkpoints_s},
+      {"ledger_rows", o.ledger_s},
+      {"ledger_plots", o.plots_s},
+      {"share_of_wall_time", s.wall_time_s > 0.0 ? o.total() / s.wall_time_s : 0.0}};
   j["particle_stage_updates_per_s"] = s.particle_stage_updates_per_s;
   j["final_relative_balance_residual"] = s.final_relative_balance_residual;
   j["max_relative_identity_residual"] = s.max_relative_identity_residual;

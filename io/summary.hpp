@@ -7,6 +7,16 @@
 
 namespace dsph::io {
 
+// Wall seconds a run spent writing, beside its steps (wall_time_s holds both).
+struct OutputTimes {
+  double frames_s = 0.0;      // .vtu and .pvd of particles, bodies, trackers
+  double pictures_s = 0.0;    // png/ frames
+  double checkpoints_s = 0.0; // checkpoints/
+  double ledger_s = 0.0;      // ledger.csv, ledger.h5, forces.csv rows (and penetration)
+  double plots_s = 0.0;       // powers.png, energy.png at the end
+  double total() const { return frames_s + pictures_s + checkpoints_s + ledger_s + plots_s; }
+};
+
 struct RunSummary {
   std::string case_name;
   std::string status; // "finished", "diverged", "interrupted"
@@ -16,6 +26,7 @@ struct RunSummary {
   double dt = 0.0;
   double end_time = 0.0;
   double wall_time_s = 0.0;
+  OutputTimes output_times;
   double particle_stage_updates_per_s = 0.0;
   double final_relative_balance_residual = 0.0;
   double max_relative_identity_residual = 0.0;

@@ -13,6 +13,7 @@
 #include "ledger_plots.hpp"
 #include "output_frames.hpp"
 #include "parallel.hpp"
+#include "phase_clock.hpp"
 #include "pictures.hpp"
 #include "progress.hpp"
 #include "run_checkpoint.hpp"
@@ -175,6 +176,14 @@ RunOutcome run_case(const io::LoadedCase& loaded, const std::filesystem::path& o
       trackers->resume(record.tracker_frames);
   }
 
+  io::RunSummary summary;
+  summary.case_name = c.name;
+  summary.fluid_particles = sim.fluid_count();
+  summary.ghost_particles = sim.ghosts().size();
+  summary.trackers = sim.tracker_count();
+  summary.dt = ts.dt;
+  summary.threads = thread_count();
+  summary.restarted_from_step = restart ? sim.step_index() : -1;
   // Frames every time.vtu_every and pictures every time.png_every, and both at the end.
   const bool pictures = c.render.enabled && !c.render.fields.empty();
   auto write_outputs = [&](bool end) {
@@ -186,6 +195,7 @@ RunOutcome run_case(const io::LoadedCase& loaded, const std::filesystem::path& o
     const bool png = due(record.png, pictures && c.time.png_every > 0.0);
     if (!vtu && !png)
       return;
+    PhaseClock clock;
     const io::ParticleFrame frame = particle_frame(sim);
     const io::OutlineFrame outlines = outline_frame(sim);
     const io::TrackerFrame tracker_points = tracker_frame(sim);
@@ -201,32 +211,29 @@ RunOutcome run_case(const io::LoadedCase& loaded, const std::filesystem::path& o
         record.tracker_frames = trackers->frames();
       }
       record.vtu.done(t);
+      summary.output_times.frames_s += clock.lap();
     }
     if (png) {
       draw_pictures(c, frame, outlines, sim.fluid_count(), &tracker_points, out / "png",
                     record.pictures++);
       record.png.done(t);
+      summary.output_times.pictures_s += clock.lap();
     }
   };
 
-  io::RunSummary summary;
-  summary.case_name = c.name;
-  summary.fluid_particles = sim.fluid_count();
-  summary.ghost_particles = sim.ghosts().size();
-  summary.trackers = sim.tracker_count();
-  summary.dt = ts.dt;
-  summary.threads = thread_count();
-  summary.restarted_from_step = restart ? sim.step_index() : -1;
   std::filesystem::path last_checkpoint;
   // The files on disk agree with the checkpoint: the tables are flushed first.
   auto save_checkpoint = [&] {
+    PhaseClock clock;
     record.checkpoint.done(sim.time());
     ledger_csv.flush();
     forces_csv.flush();
     last_checkpoint = checkpoint_path(out, sim.step_index());
     write_run_checkpoint(last_checkpoint, loaded.resolved_toml, sim, record);
+    summary.output_times.checkpoints_s += clock.lap();
   };
   auto record_row = [&](const LedgerRow& row) {
+    PhaseClock clock;
     const std::vector<double> values = ledger_values(row);
     ledger_csv.append(values);
     ledger_h5.append(values);
@@ -242,6 +249,7 @@ RunOutcome run_case(const io::LoadedCase& loaded, const std::filesystem::path& o
                    inside.count, row.t, depth);
     record.particles_inside_bodies = std::max(record.particles_inside_bodies, inside.count);
     record.max_penetration_dx = std::max(record.max_penetration_dx, depth);
+    summary.output_times.ledger_s += clock.lap();
   };
 
   RunOutcome outcome;
@@ -293,7 +301,9 @@ RunOutcome run_case(const io::LoadedCase& loaded, const std::filesystem::path& o
   }
   ledger_csv.flush();
   forces_csv.flush();
+  PhaseClock plots_clock;
   draw_ledger_plots(c, record.ledger, out / "png");
+  summary.output_times.plots_s = plots_clock.lap();
   summary.steps = sim.step_index();
   summary.end_time = sim.time();
   summary.wall_time_s = progress.elapsed_s();
