@@ -19,6 +19,13 @@ public:
 
   // Advances y from t to t + dt in place.
   void step(double t, double dt, std::vector<double>& y, const Rhs& rhs);
+  // A buffer of n doubles that a step does not need between steps, lent out (for a
+  // reordered copy of the state, or a derivative evaluated outside a step) so that
+  // the state is not held a fifth time; the next step overwrites it.
+  std::vector<double>& spare(std::size_t n) {
+    derivative_.resize(n);
+    return derivative_;
+  }
   std::size_t memory_bytes() const {
     return (stage_state_.capacity() + derivative_.capacity() + accumulated_.capacity()) *
            sizeof(double);

@@ -57,7 +57,6 @@ Simulation::Simulation(const Case& c, FluidParticles particles, std::vector<Soli
     std::copy(seeds.r[a].begin(), seeds.r[a].end(), y.tracker[a]);
   mass_ = std::move(particles.mass);
   fields_.resize(n);
-  scratch_.resize(layout_.size());
   initial_ = compute_energies(state(), mass_.data(), n, scheme_.eos, scheme_.gravity);
 }
 
@@ -139,7 +138,7 @@ LedgerRow Simulation::make_row(double t, const std::vector<double>& y_flat,
 
 LedgerRow Simulation::current_row() {
   sample_this_step_ = true;
-  evaluate(t_, y_, scratch_, 0);
+  evaluate(t_, y_, rk_.spare(y_.size()), 0);
   sample_this_step_ = false;
   return sampled_row_;
 }
@@ -147,10 +146,11 @@ LedgerRow Simulation::current_row() {
 const OutputFields& Simulation::output_fields() {
   const bool sampled = sample_this_step_;
   sample_this_step_ = false;
-  evaluate(t_, y_, scratch_, 0);
+  std::vector<double>& dydt_flat = rk_.spare(y_.size());
+  evaluate(t_, y_, dydt_flat, 0);
   sample_this_step_ = sampled;
   compute_output_fields(scheme_.kernel, grid_, state(), fields_, ghost_points_, ghosts_, output_);
-  const StateView<const double> dydt(layout_, scratch_.data());
+  const StateView<const double> dydt(layout_, dydt_flat.data());
   for (int a = 0; a < dim; ++a)
     tracker_velocity_[a].assign(dydt.tracker[a], dydt.tracker[a] + layout_.trackers());
   return output_;
@@ -229,7 +229,7 @@ Simulation::Penetration Simulation::particles_inside_bodies() const {
 
 std::size_t Simulation::memory_bytes() const {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  std::size_t total = bytes(y_) + bytes(mass_) + bytes(scratch_) + rk_.memory_bytes();
+  std::size_t total = bytes(y_) + bytes(mass_) + rk_.memory_bytes();
   total += bytes(fields_.pressure) + bytes(fields_.volume);
   for (int a = 0; a < dim; ++a)
     total += bytes(fields_.position[a]) + bytes(fields_.density_gradient[a]);
@@ -256,16 +256,17 @@ void Simulation::sort_by_cell() {
   fields_.update_position(case_.domain, y.r, n);
   grid_.build({fields_.position[0].data(), fields_.position[1].data()}, n);
   const std::vector<std::int32_t>& order = grid_.sorted();
+  std::vector<double>& sorted = rk_.spare(y_.size());
   const double* src = y_.data();
-  double* dst = scratch_.data();
+  double* dst = sorted.data();
   for (int b = 0; b < StateLayout::particle_blocks; ++b) {
     const std::size_t off = b * n;
     parallel_for(static_cast<std::ptrdiff_t>(n),
                  [=, &order](std::ptrdiff_t k) { dst[off + k] = src[off + order[k]]; });
   }
   for (std::size_t k = StateLayout::particle_blocks * n; k < y_.size(); ++k)
-    scratch_[k] = y_[k];
-  y_.swap(scratch_);
+    sorted[k] = y_[k];
+  y_.swap(sorted);
   sorted_mass_.resize(n);
   for (std::size_t k = 0; k < n; ++k)
     sorted_mass_[k] = mass_[order[k]];

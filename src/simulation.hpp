@@ -157,7 +157,6 @@ private:
   PerAxis<std::vector<double>> tracker_velocity_;
   TrackerInterpolation tracker_interpolation_;
   long tracker_projections_ = 0;
-  std::vector<double> scratch_;
   std::vector<double> sorted_mass_;
   std::vector<RigidState> states_; // of each solid at the stage being evaluated
   OtherPoints ghost_points_;       // the ghost grid of the last evaluated stage
