@@ -47,6 +47,11 @@ struct CellBlock {
               const struct OtherPoints* sides = nullptr);
   // Fills the neighbours of the point (xi, yi) within the support (r2 > 0).
   void neighbours_of(double xi, double yi, double support2, NeighbourList& out) const;
+  // Empties the block (a pass without ghosts).
+  void clear() {
+    size = 0;
+    runs.clear();
+  }
   // The 64-bit words of a mask with one bit per slot of this block.
   std::size_t mask_words() const { return (size + 63) / 64; }
   // Sets the bits of the list's slots in `mask` (mask_words() words).
@@ -63,8 +68,8 @@ private:
 // The neighbour lists found by one pass over a grid, kept for the next pass over the
 // same points (the density gradient records them, the right-hand side replays them):
 // per chunk of cells, for each particle a mask over the slots of its cell's fluid
-// block and one over its ghost block, one bit per slot (about 16 bytes a particle
-// for the 110 or so points of a fluid block).
+// block and one over its ghost block, one bit per slot (about 18 bytes a particle
+// for the 100 or so points of a fluid block, 2 words, and 1/8 spare).
 class NeighbourLists {
 public:
   enum class Use { search, record, replay };
@@ -149,14 +154,18 @@ std::vector<double> for_each_particle(const NeighbourGrid& grid, const PerAxis<c
             ghost_block.gather(*ghosts.grid, static_cast<int>(c), ghosts.r,
                                ghosts.plane ? &ghosts : nullptr);
           else
-            ghost_block.size = 0;
+            ghost_block.clear();
           const std::size_t fluid_words = block.mask_words();
           const std::size_t ghost_words = ghost_block.mask_words();
           if (use == Use::record) {
             const std::size_t need =
                 used + static_cast<std::size_t>(last - first) * (fluid_words + ghost_words);
-            if (kept->size() < need)
-              kept->resize(need + need / 8);
+            if (kept->size() < need) {
+              // Exact capacity (a plain resize would double it): 1/8 over, once warm.
+              if (kept->capacity() < need)
+                kept->reserve(need + need / 8);
+              kept->resize(need);
+            }
           }
           for (std::int32_t k = first; k < last; ++k) {
             const std::int32_t i = grid.sorted()[k];
