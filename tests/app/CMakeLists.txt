@@ -48,6 +48,14 @@ add_test(NAME "app: run writes ParaView series of particles and bodies"
                         grep -q 'timestep=\"0.2\"' \"$2/particles.pvd\""
                  ${app} ${cases}/cylinder.toml ${work}/series)
 
+# summary.json says how much of the wall time went into writing: frames were written,
+# so their time is positive, and the share lies in (0, 1).
+add_test(NAME "app: summary.json splits off the time spent writing outputs"
+         COMMAND sh -c "\"$0\" run \"$1\" --set resolution.D_over_dx=8 --set time.end=0.2 --set time.vtu_every=0.1 --out \"$2\" &&
+                        tr -d ' \\n' < \"$2/summary.json\" | grep -o '\"output_wall_time_s\":{[^}]*}' |
+                        awk -F'[:,}]' '{ ok = $3 > 0 && $NF == \"\" && $(NF-1) > 0 && $(NF-1) < 1 } END { exit !ok }'"
+                 ${app} ${cases}/cylinder.toml ${work}/output_times)
+
 # check --out writes the initial scene: one frame of fluid and ghosts with mirror nodes.
 add_test(NAME "app: check --out writes the initial scene for ParaView"
          COMMAND sh -c "\"$0\" check \"$1\" --set resolution.D_over_dx=8 --out \"$2\" &&
