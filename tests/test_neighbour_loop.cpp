@@ -143,6 +143,23 @@ TEST_CASE("Kept neighbour lists replay the search bit for bit, and go stale with
     const Seen replayed = run_pass(grid, fluid, ghosts, &lists, NeighbourLists::Use::replay);
     CHECK(same_neighbours(replayed, recorded, true));
 
+    // The replay reads the record, it does not search: with the points nudged and the
+    // grid left as it is (outside the contract, to tell the two apart), it hands back
+    // the recorded pairs, where a search finds another set.
+    for (std::size_t k = 0; k < fluid.r[0].size(); ++k)
+      fluid.r[0][k] += 0.01 * std::sin(static_cast<double>(k));
+    auto pairs = [](const Seen& seen) {
+      std::vector<std::tuple<int, int, bool>> keys;
+      for (const auto& entry : seen)
+        keys.push_back(entry.first);
+      return keys;
+    };
+    CHECK(lists.recorded_over(grid, &ghost_grid));
+    CHECK(pairs(run_pass(grid, fluid, ghosts, &lists, NeighbourLists::Use::replay)) ==
+          pairs(recorded));
+    CHECK(pairs(run_pass(grid, fluid, ghosts, nullptr, NeighbourLists::Use::search)) !=
+          pairs(recorded));
+
     // Points moved and the grid rebuilt: the kept lists are stale, a replay searches.
     for (double& x : fluid.r[0])
       x = d.lo[0] + std::fmod(x - d.lo[0] + 0.05, d.length(0));
