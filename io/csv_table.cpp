@@ -5,6 +5,9 @@
 #include "atomic_file.hpp"
 
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 namespace dsph::io {
@@ -39,6 +42,43 @@ void CsvTable::append(const std::vector<double>& values) {
 void CsvTable::flush() {
   write_file_atomically(path_.string(), text_);
   last_flush_ = std::chrono::steady_clock::now();
+}
+
+CsvRows read_csv(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in)
+    throw std::runtime_error("cannot read " + path.string());
+  CsvRows table;
+  std::string line;
+  long number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    std::istringstream fields(line);
+    std::string field;
+    std::vector<double> row;
+    while (std::getline(fields, field, ',')) {
+      if (number == 1) {
+        table.columns.push_back(field);
+        continue;
+      }
+      char* end = nullptr;
+      const double v = std::strtod(field.c_str(), &end);
+      if (field.empty() || *end != '\0')
+        throw std::runtime_error(path.string() + ":" + std::to_string(number) + ": '" + field +
+                                 "' is not a number");
+      row.push_back(v);
+    }
+    if (number == 1)
+      continue;
+    if (row.size() != table.columns.size())
+      throw std::runtime_error(path.string() + ":" + std::to_string(number) + ": " +
+                               std::to_string(row.size()) + " values for " +
+                               std::to_string(table.columns.size()) + " columns");
+    table.rows.push_back(std::move(row));
+  }
+  if (number == 0)
+    throw std::runtime_error(path.string() + " is empty");
+  return table;
 }
 
 } // namespace dsph::io

@@ -27,4 +27,12 @@ private:
   std::chrono::steady_clock::time_point last_flush_;
 };
 
+// The columns and rows of a CSV file as CsvTable writes it (a header line, then numbers);
+// std::runtime_error naming the file and line for anything else.
+struct CsvRows {
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;
+};
+CsvRows read_csv(const std::filesystem::path& path);
+
 } // namespace dsph::io

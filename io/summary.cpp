@@ -4,6 +4,7 @@
 #include "atomic_file.hpp"
 #include "version.hpp"
 
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 namespace dsph::io {
@@ -43,6 +44,16 @@ void write_summary(const std::filesystem::path& path, const RunSummary& s) {
     j["message"] = s.message;
   j["version"] = version;
   write_file_atomically(path.string(), j.dump(2) + "\n");
+}
+
+std::string read_summary_status(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in)
+    return "";
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  if (j.is_discarded() || !j.is_object() || !j.contains("status") || !j["status"].is_string())
+    return "";
+  return j["status"].get<std::string>();
 }
 
 } // namespace dsph::io

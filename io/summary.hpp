@@ -44,5 +44,7 @@ struct RunSummary {
 };
 
 void write_summary(const std::filesystem::path& path, const RunSummary& s);
+// The "status" a summary.json states; empty if the file is missing or unreadable.
+std::string read_summary_status(const std::filesystem::path& path);
 
 } // namespace dsph::io

@@ -14,12 +14,13 @@ Usage:
                [--restart FILE]
   deltasph check CASE.toml [--out DIR] [--set KEY=VALUE]...
   deltasph convergence CASE.toml --resolutions 20,40,80 [--out DIR] [--set ...]
+                       [--reuse]
   deltasph --help | --version
 
 Commands:
   run     advance the case to time.end; with no CASE, runs the built-in default
           case, the paper's moving cylinder (cases/cylinder.toml, D/dx = 20, about
-          6 minutes on 2 cores). Writes into DIR (default out/<case name>):
+          4 minutes on 2 cores). Writes into DIR (default out/<case name>):
           case.toml (resolved, units stated), ledger.csv and ledger.h5,
           forces.csv, particles.pvd, body.pvd and trackers.pvd for ParaView,
           png/ (trackers, fields, powers.png, energy.png), checkpoints/*.h5
@@ -34,6 +35,9 @@ Commands:
           means and maxima of |dP_V|, |dP_P|, |dP_C|, |dP_P + dP_C|, dW at the
           end, and the observed order between successive resolutions; and
           DIR/convergence.png, the Delta terms against tU/D per resolution.
+          With --reuse, a resolution whose folder holds a finished run of the
+          same resolved case (case.toml byte for byte) is read back from its
+          ledger.csv instead of run again.
 
 Options:
   --out DIR          output folder
@@ -41,6 +45,7 @@ Options:
                      syntax, e.g. --set resolution.dx=0.01 --set time.end=0.5
   --threads N        OpenMP threads (default: all cores); results are bitwise
                      the same for any N
+  --reuse            convergence: keep the finished runs already in DIR
   --restart FILE     continue the run saved in the checkpoint FILE, bit for bit
                      as if it had not stopped; the case is the checkpoint's own
                      (a CASE given must be the same case) and DIR defaults to the
@@ -79,6 +84,8 @@ Options parse_command_line(int argc, char** argv) {
       o.out_dir = value(a);
     } else if (a == "--restart") {
       o.restart = value(a);
+    } else if (a == "--reuse") {
+      o.reuse = true;
     } else if (a == "--set") {
       o.overrides.push_back(value(a));
     } else if (a == "--resolutions") {
@@ -128,6 +135,8 @@ Options parse_command_line(int argc, char** argv) {
     throw std::invalid_argument(o.command + " needs a CASE.toml");
   if (o.restart && o.command != "run")
     throw std::invalid_argument("--restart goes with the run command");
+  if (o.reuse && o.command != "convergence")
+    throw std::invalid_argument("--reuse goes with the convergence command");
   if (o.command == "convergence" && o.resolutions.size() < 2)
     throw std::invalid_argument("convergence needs --resolutions with at least two D/dx");
   return o;

@@ -14,6 +14,7 @@ struct Options {
   std::vector<std::string> overrides;
   int threads = 0;                    // 0: all cores
   std::vector<double> resolutions;    // convergence: D/dx values
+  bool reuse = false;                 // convergence: read back finished runs of the same case
   std::optional<std::string> restart; // run: the checkpoint to continue from
 };
 

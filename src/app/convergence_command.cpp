@@ -5,9 +5,13 @@
 #include "csv_table.hpp"
 #include "ledger_plots.hpp"
 #include "parallel.hpp"
+#include "summary.hpp"
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <optional>
+#include <sstream>
 
 namespace dsph::app {
 
@@ -50,6 +54,24 @@ ExtraTerms measure(const LedgerHistory& ledger) {
   return e;
 }
 
+std::string file_text(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return in ? text.str() : std::string();
+}
+
+// The ledger of a finished run of the same resolved case in `dir` (--reuse), or nothing
+// when the folder holds no run, an unfinished one or one of another case.
+std::optional<LedgerHistory> finished_run(const std::filesystem::path& dir,
+                                          const std::string& resolved_toml) {
+  if (io::read_summary_status(dir / "summary.json") != "finished" ||
+      file_text(dir / "case.toml") != resolved_toml)
+    return std::nullopt;
+  io::CsvRows table = io::read_csv(dir / "ledger.csv");
+  return LedgerHistory{std::move(table.columns), std::move(table.rows)};
+}
+
 } // namespace
 
 int convergence_command(const Options& options) {
@@ -66,12 +88,21 @@ int convergence_command(const Options& options) {
     const io::LoadedCase loaded = io::load_case(*options.case_path, overrides);
     char name[32];
     std::snprintf(name, sizeof name, "D_over_dx_%g", resolution);
-    std::fprintf(stderr, "deltasph convergence: D/dx = %g\n", resolution);
-    const RunOutcome run = run_case(loaded, out / name);
-    if (run.status != 0)
-      return run.status;
-    measured.push_back(measure(run.ledger));
-    runs.push_back({resolution, run.ledger});
+    std::optional<LedgerHistory> ledger;
+    if (options.reuse)
+      ledger = finished_run(out / name, loaded.resolved_toml);
+    if (ledger) {
+      std::fprintf(stderr, "deltasph convergence: D/dx = %g: reusing the finished run in %s\n",
+                   resolution, (out / name).string().c_str());
+    } else {
+      std::fprintf(stderr, "deltasph convergence: D/dx = %g\n", resolution);
+      RunOutcome run = run_case(loaded, out / name);
+      if (run.status != 0)
+        return run.status;
+      ledger = std::move(run.ledger);
+    }
+    measured.push_back(measure(*ledger));
+    runs.push_back({resolution, *ledger});
     plotted = loaded.data;
   }
   const char* terms[4] = {"dP_V", "dP_P", "dP_C", "dP_P+dP_C"};

@@ -39,6 +39,19 @@ add_test(NAME "app: convergence runs each resolution and writes the observed ord
                         cat \"$2/convergence.csv\""
                  ${app} ${cases}/cylinder.toml ${work}/convergence)
 
+# --reuse reads a finished run of the same resolved case back instead of running it again:
+# the second study reuses both folders and writes the same convergence.csv byte for byte;
+# a changed case (time.end) is run again.
+add_test(NAME "app: convergence --reuse keeps finished runs of the same case and reruns others"
+         COMMAND sh -c "rm -rf \"$2\" && \"$0\" convergence \"$1\" --resolutions 8,10 --set time.end=0.3 --out \"$2\" &&
+                        cp \"$2/convergence.csv\" \"$2/first.csv\" &&
+                        \"$0\" convergence \"$1\" --resolutions 8,10 --set time.end=0.3 --out \"$2\" --reuse 2> \"$2/reuse.log\" &&
+                        test $(grep -c 'reusing the finished run' \"$2/reuse.log\") -eq 2 &&
+                        cmp \"$2/first.csv\" \"$2/convergence.csv\" &&
+                        \"$0\" convergence \"$1\" --resolutions 8,10 --set time.end=0.2 --out \"$2\" --reuse 2> \"$2/rerun.log\" &&
+                        ! grep -q 'reusing' \"$2/rerun.log\""
+                 ${app} ${cases}/cylinder.toml ${work}/convergence_reuse)
+
 # A run writes particles.pvd and body.pvd listing every .vtu it wrote, at time.vtu_every.
 add_test(NAME "app: run writes ParaView series of particles and bodies"
          COMMAND sh -c "\"$0\" run \"$1\" --set resolution.D_over_dx=8 --set time.end=0.2 --set time.vtu_every=0.1 --out \"$2\" &&
