@@ -2,6 +2,7 @@
 // gathered into a Case.
 #include "case_file.hpp"
 
+#include "atomic_file.hpp"
 #include "case_reader.hpp"
 #include "case_schema.hpp"
 #include "default_case.hpp"
@@ -344,12 +345,10 @@ LoadedCase load_case_text(const std::string& text, const std::string& source,
 }
 
 LoadedCase load_case(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
+  const std::optional<std::string> text = read_whole_file(path.string());
+  if (!text)
     throw InputError(path.string() + ": cannot open the case file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return load_case_text(buffer.str(), path.string(), path.parent_path(), overrides);
+  return load_case_text(*text, path.string(), path.parent_path(), overrides);
 }
 
 LoadedCase load_default_case(const std::vector<std::string>& overrides) {

@@ -49,35 +49,26 @@ CsvRows read_csv(const std::filesystem::path& path) {
   if (!in)
     throw std::runtime_error("cannot read " + path.string());
   CsvRows table;
-  std::string line;
-  long number = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    std::istringstream fields(line);
-    std::string field;
+  std::string line, field;
+  if (!std::getline(in, line))
+    throw std::runtime_error(path.string() + " is empty");
+  for (std::istringstream header(line); std::getline(header, field, ',');)
+    table.columns.push_back(field);
+  for (long number = 2; std::getline(in, line); ++number) {
+    const std::string where = path.string() + ":" + std::to_string(number) + ": ";
     std::vector<double> row;
-    while (std::getline(fields, field, ',')) {
-      if (number == 1) {
-        table.columns.push_back(field);
-        continue;
-      }
+    for (std::istringstream fields(line); std::getline(fields, field, ',');) {
       char* end = nullptr;
       const double v = std::strtod(field.c_str(), &end);
       if (field.empty() || *end != '\0')
-        throw std::runtime_error(path.string() + ":" + std::to_string(number) + ": '" + field +
-                                 "' is not a number");
+        throw std::runtime_error(where + "'" + field + "' is not a number");
       row.push_back(v);
     }
-    if (number == 1)
-      continue;
     if (row.size() != table.columns.size())
-      throw std::runtime_error(path.string() + ":" + std::to_string(number) + ": " +
-                               std::to_string(row.size()) + " values for " +
+      throw std::runtime_error(where + std::to_string(row.size()) + " values for " +
                                std::to_string(table.columns.size()) + " columns");
     table.rows.push_back(std::move(row));
   }
-  if (number == 0)
-    throw std::runtime_error(path.string() + " is empty");
   return table;
 }
 

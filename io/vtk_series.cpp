@@ -183,13 +183,11 @@ void VtkSeries::resume(std::size_t frames_kept) {
 }
 
 std::vector<PvdEntry> read_pvd(const fs::path& pvd) {
-  std::ifstream in(pvd, std::ios::binary);
-  if (!in) {
+  const std::optional<std::string> whole = read_whole_file(pvd.string());
+  if (!whole) {
     throw std::runtime_error("cannot read '" + pvd.string() + "'");
   }
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
+  const std::string& text = *whole;
   if (text.find("type=\"Collection\"") == std::string::npos ||
       text.find("<Collection") == std::string::npos) {
     throw std::runtime_error("'" + pvd.string() + "' is not a VTK collection (.pvd) file");

@@ -2,6 +2,7 @@
 #include "atomic_file.hpp"
 
 #include <fstream>
+#include <sstream>
 
 #include <unistd.h>
 
@@ -65,6 +66,17 @@ void write_file_atomically(const std::string& path, const std::string& content) 
       throw std::runtime_error("cannot write '" + path + "'");
   }
   file.commit();
+}
+
+std::optional<std::string> read_whole_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    return std::nullopt;
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad())
+    return std::nullopt;
+  return text.str();
 }
 
 } // namespace dsph

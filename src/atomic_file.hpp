@@ -2,6 +2,7 @@
 // so that a crash or an error never leaves half a file at the final path.
 #pragma once
 
+#include <optional>
 #include <string>
 
 namespace dsph {
@@ -33,5 +34,7 @@ private:
 
 // Writes the whole content through an AtomicFile.
 void write_file_atomically(const std::string& path, const std::string& content);
+// The whole content of a file, byte for byte; nothing if it cannot be opened or read.
+std::optional<std::string> read_whole_file(const std::string& path);
 
 } // namespace dsph

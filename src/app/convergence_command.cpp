@@ -2,6 +2,7 @@
 // and the observed convergence of the extra power terms of eq. (18).
 #include "commands.hpp"
 
+#include "atomic_file.hpp"
 #include "csv_table.hpp"
 #include "ledger_plots.hpp"
 #include "parallel.hpp"
@@ -9,9 +10,7 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <optional>
-#include <sstream>
 
 namespace dsph::app {
 
@@ -54,19 +53,12 @@ ExtraTerms measure(const LedgerHistory& ledger) {
   return e;
 }
 
-std::string file_text(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return in ? text.str() : std::string();
-}
-
 // The ledger of a finished run of the same resolved case in `dir` (--reuse), or nothing
 // when the folder holds no run, an unfinished one or one of another case.
 std::optional<LedgerHistory> finished_run(const std::filesystem::path& dir,
                                           const std::string& resolved_toml) {
   if (io::read_summary_status(dir / "summary.json") != "finished" ||
-      file_text(dir / "case.toml") != resolved_toml)
+      read_whole_file((dir / "case.toml").string()) != resolved_toml)
     return std::nullopt;
   io::CsvRows table = io::read_csv(dir / "ledger.csv");
   return LedgerHistory{std::move(table.columns), std::move(table.rows)};
