@@ -16,6 +16,9 @@ constexpr double mls_min_rcond = 1e-3;
 // A mirror node whose kernel sum of fluid volumes is below this has too few fluid
 // neighbours for even Shepard to mean much; it still gets the Shepard value.
 constexpr double min_kernel_sum = 1e-6;
+// Below this ratio of its smallest to its largest LDLT pivot the matrix is singular to
+// round-off.
+constexpr double min_pivot_ratio = 1e-12;
 
 } // namespace
 
@@ -47,7 +50,12 @@ ExtensionCounts extend_to_ghosts(const SchemeParameters& scheme, ViscousExtensio
           const double kernel_sum = A(0, 0);
           if (kernel_sum > min_kernel_sum) {
             const Eigen::LDLT<Eigen::Matrix3d> mls(A);
-            if (mls.info() == Eigen::Success && mls.rcond() > mls_min_rcond) {
+            // LDLT solves an exactly singular matrix with a pseudo-inverse of D, and
+            // estimates rcond through that solve, so a zero pivot (collinear fluid
+            // points) can pass the rcond test: refuse it by its pivots as well.
+            const Eigen::Vector3d pivots = mls.vectorD().cwiseAbs();
+            if (mls.info() == Eigen::Success && mls.rcond() > mls_min_rcond &&
+                pivots.minCoeff() > min_pivot_ratio * pivots.maxCoeff()) {
               const Eigen::Matrix3d c = mls.solve(b);
               p_star = c(0, 0);
               u_star = Vec(c(0, 1), c(0, 2));

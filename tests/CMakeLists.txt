@@ -12,7 +12,10 @@ add_executable(core_tests
   test_body_motion.cpp
   test_vorticity.cpp
   test_trackers.cpp
-  test_snapshot.cpp)
+  test_snapshot.cpp
+  test_ghost_extension.cpp
+  test_ghost_neumann.cpp
+  test_ghost_density.cpp)
 target_link_libraries(core_tests PRIVATE deltasph_core Catch2::Catch2)
 catch_discover_tests(core_tests TEST_PREFIX "core: ")
 
@@ -27,7 +30,8 @@ endif()
 
 # Boundary physics: ghosts from geometry/, so not in the core-only build.
 if(NOT DELTASPH_SANITIZE AND NOT DELTASPH_CORE_ONLY)
-  add_executable(boundary_tests main.cpp test_boundaries.cpp test_cylinder_case.cpp
+  add_executable(boundary_tests main.cpp test_boundaries.cpp test_boundary_forces.cpp
+                                test_cylinder_case.cpp test_thread_determinism.cpp
                                 test_ledger_boundaries.cpp test_paper_cases.cpp)
   target_link_libraries(boundary_tests PRIVATE deltasph_io deltasph_geometry deltasph_core
                                                Catch2::Catch2)

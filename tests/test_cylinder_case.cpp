@@ -41,7 +41,8 @@ TEST_CASE("The moving cylinder of the paper runs to tU/D = 18 at D/dx = 20") {
   CHECK(sim.extension_counts().empty == 0);
   CHECK(sim.max_relative_identity_residual() < 1e-10);
   CHECK(sim.max_relative_eq17_residual() < 1e-10);
-  // Drag of a cylinder at Re = 200 with 20 % blockage: positive and of order one.
-  CHECK(Cd > 0.8);
-  CHECK(Cd < 3.0);
+  // Drag of a cylinder at Re = 200 with 20 % blockage, stored from this build: 2 % is
+  // far above the round-off of another compiler and far below a 10 % change of the
+  // boundary treatment (no ghost pressure term, a wrong u_B).
+  CHECK(Cd == Approx(1.11877).epsilon(0.02));
 }

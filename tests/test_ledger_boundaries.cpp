@@ -1,7 +1,7 @@
 // The energy ledger with solids (eq. 13-21): identities to round-off at every stage
 // for each viscous extension, signs the paper proves, per-solid columns adding up,
 // and the integrated balance converging like dt^4.
-#include "geometry/case_scene.hpp"
+#include "boundary_scene.hpp"
 #include "initial_conditions.hpp"
 #include "simulation.hpp"
 
@@ -10,40 +10,7 @@
 #include <cmath>
 
 using namespace dsph;
-
-namespace {
-
-// A closed tank with gravity and an ellipse that accelerates, cruises and turns.
-Case moving_body_case(ViscousExtension e) {
-  Case c;
-  c.domain = Domain{{0.0, 0.0}, {3.0, 1.5}, {false, false}};
-  c.resolution.dx = 0.05;
-  c.fluid.nu = 0.01;
-  c.fluid.c0 = 10.0;
-  c.fluid.p_background = 1.0;
-  c.fluid.gravity = Vec(0.0, -1.0);
-  c.initial.flow = InitialFlow::hydrostatic;
-  c.scheme.viscous_extension = e;
-  Case::Body b;
-  b.shape.name = "ellipse";
-  b.shape.shape = "ellipse";
-  b.shape.center = Vec(1.0, 0.75);
-  b.shape.semi_axes = Vec(0.3, 0.12);
-  b.shape.angle_deg = 20.0;
-  b.motion.law = MotionLawKind::ramp;
-  b.motion.velocity = Vec(1.0, 0.1);
-  b.motion.omega = 0.8;
-  b.motion.t_ramp = 0.1;
-  c.bodies = {b};
-  return c;
-}
-
-Simulation make_simulation(const Case& c) {
-  const geometry::Scene scene = geometry::build_scene(c);
-  return Simulation(c, initial_particles(c, scene.fluid), geometry::make_solids(c, scene));
-}
-
-} // namespace
+using namespace dsph::boundary_test;
 
 TEST_CASE("Ledger identities hold to 1e-10 at every stage for each viscous extension") {
   for (const ViscousExtensionName& e : viscous_extensions()) {

@@ -1,7 +1,7 @@
 // The paper's two cases at low resolution: the moving cylinder over its start against
 // stored reference values, and the ellipse through its stop to tU/D = 25.
+#include "boundary_scene.hpp"
 #include "case_file.hpp"
-#include "geometry/case_scene.hpp"
 #include "initial_conditions.hpp"
 #include "simulation.hpp"
 
@@ -11,15 +11,7 @@
 #include <iomanip>
 
 using namespace dsph;
-
-namespace {
-
-Simulation make_simulation(const Case& c) {
-  const geometry::Scene scene = geometry::build_scene(c);
-  return Simulation(c, initial_particles(c, scene.fluid), geometry::make_solids(c, scene));
-}
-
-} // namespace
+using namespace dsph::boundary_test;
 
 TEST_CASE("Regression: the cylinder at D/dx = 10 to tU/D = 3 gives the stored ledger") {
   const io::LoadedCase loaded =
@@ -59,6 +51,7 @@ TEST_CASE("The ellipse at D/dx = 16 to tU/D = 25: no work after the stop, Ps_V d
   Simulation sim = make_simulation(c);
   double largest_Pbf_V_after_stop = 0.0, largest_power = 0.0;
   double Ps_V_cruise = 0.0, Pbf_V_cruise = 0.0, Ps_V_early = 0.0, Ps_V_late = 0.0;
+  double Cd_cruise = 0.0, Cl_cruise = 0.0;
   long n_cruise = 0, n_early = 0, n_late = 0;
   while (sim.step_index() < sim.time_step().steps) {
     const bool sample = sim.step_index() % 10 == 0;
@@ -71,6 +64,10 @@ TEST_CASE("The ellipse at D/dx = 16 to tU/D = 25: no work after the stop, Ps_V d
     if (row.t > 15.0 && row.t < 18.0) {
       Ps_V_cruise += std::abs(b.Ps_V);
       Pbf_V_cruise += b.Pbf_V;
+      // The force of the body on the fluid along the motion (+x) is the drag on it.
+      const SolidForce& f = row.powers.force[0];
+      Cd_cruise += f.pressure[0] + f.viscous[0];
+      Cl_cruise -= f.pressure[1] + f.viscous[1];
       ++n_cruise;
     }
     if (row.t > 19.0) {
@@ -87,15 +84,24 @@ TEST_CASE("The ellipse at D/dx = 16 to tU/D = 25: no work after the stop, Ps_V d
   }
   Ps_V_cruise /= n_cruise;
   Pbf_V_cruise /= n_cruise;
+  const double q = 0.5 * c.fluid.rho0 * c.reference.U * c.reference.U * c.reference.L;
+  Cd_cruise /= n_cruise * q;
+  Cl_cruise /= n_cruise * q;
   Ps_V_early /= n_early;
   Ps_V_late /= n_late;
   WARN("ellipse D/dx = 16: mean |Ps_V| cruise "
        << Ps_V_cruise << ", tU/D in [19, 20] " << Ps_V_early << ", [24, 25] " << Ps_V_late
-       << "; largest |Pbf_V| after the stop " << largest_Pbf_V_after_stop);
+       << "; largest |Pbf_V| after the stop " << largest_Pbf_V_after_stop << "; Cd " << Cd_cruise
+       << ", Cl " << Cl_cruise << " over tU/D in [15, 18]");
   // While the body moves it does viscous work (measured 0.135 W/m cruising); once at
-  // rest u_B = 0 exactly, and so is Pbf_V.
+  // rest u_B = 0 exactly, and so is Pbf_V (true by construction of the motion law; kept
+  // as a check of the ledger's columns, not of the physics).
   CHECK(Pbf_V_cruise > 0.05);
   CHECK(largest_Pbf_V_after_stop == 0.0);
+  // The cruising drag and lift of the inclined ellipse, stored from this build: 3 % is
+  // far above the round-off of another compiler and below a 10 % change of the boundary.
+  CHECK(Cd_cruise == Approx(0.669431).epsilon(0.03));
+  CHECK(Cl_cruise == Approx(0.413163).epsilon(0.03));
   // Measured: 0.082 over [19, 20], 0.0062 over [24, 25] (13 times less); 0.016 cruising.
   CHECK(Ps_V_late < 0.2 * Ps_V_early);
   CHECK(sim.max_relative_identity_residual() < 1e-10);

@@ -5,7 +5,8 @@
 // viscous operator on a lattice converges to +3.9 % of the exact Laplacian (a
 // quadrature error that does not vanish at fixed h/dx), and the stretched lattice
 // near the stagnation points goes unstable at t ~ 0.2, which raises the decay over
-// [0, 1] by +86 % at dx = 1/50 and +22 % at 1/100. At h/dx = 3, the value of the
+// [0, 1] by +86 % at dx = 1/50 and +22 % at 1/100 (an earlier build's figure; this
+// build measures +13.1 % at 1/100). At h/dx = 3, the value of the
 // shipped case, the decay rate over [0, 1] is +46 % at 1/50 and +2 % at 1/100.
 #include "initial_conditions.hpp"
 #include "simulation.hpp"
@@ -70,4 +71,17 @@ TEST_CASE("Taylor-Green decay rate: within 5 % of 16 pi^2 nu, and closer as dx h
   CHECK(fine_error < coarse_error);
   WARN("Taylor-Green decay-rate error: " << 100 * coarse_error << " % at dx = 1/50, "
                                          << 100 * fine_error << " % at dx = 1/100");
+}
+
+// The paper's h/dx = 2: the stretched lattice near the stagnation points goes unstable
+// at t ~ 0.2 and raises the decay over [0, 1] (see the top of this file). The limit is
+// the measured error (+13.1 %) plus 3 points, so that the figure behind the paper's settings is
+// guarded; a cure of the instability (issue 15) brings it under 5 %.
+TEST_CASE("Taylor-Green at h/dx = 2, dx = 1/100: the decay-rate error as measured") {
+  const double analytic = 16.0 * M_PI * M_PI * 0.01;
+  const double rate = decay_rate(taylor_green(100, 2.0));
+  const double error = rate / analytic - 1.0;
+  WARN("Taylor-Green decay-rate error at h/dx = 2, dx = 1/100: " << 100 * error << " %");
+  CHECK(error > 0.0);
+  CHECK(error < 0.16);
 }

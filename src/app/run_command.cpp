@@ -221,7 +221,9 @@ RunOutcome run_case(const io::LoadedCase& loaded, const std::filesystem::path& o
     }
   };
 
-  std::filesystem::path last_checkpoint;
+  // A restarted run's last good checkpoint is the one it started from until it writes
+  // another.
+  std::filesystem::path last_checkpoint = restart ? restart->file : std::filesystem::path{};
   // The files on disk agree with the checkpoint: the tables are flushed first.
   auto save_checkpoint = [&] {
     PhaseClock clock;

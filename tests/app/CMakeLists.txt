@@ -2,20 +2,18 @@
 set(app $<TARGET_FILE:deltasph>)
 set(tg ${PROJECT_SOURCE_DIR}/cases/taylor_green.toml)
 set(work ${CMAKE_CURRENT_BINARY_DIR})
+set(here ${CMAKE_CURRENT_SOURCE_DIR})
 
-add_test(NAME "app: --help prints the usage" COMMAND ${app} --help)
-set_tests_properties("app: --help prints the usage" PROPERTIES PASS_REGULAR_EXPRESSION "Usage:.*deltasph run")
-
-add_test(NAME "app: --version" COMMAND ${app} --version)
-set_tests_properties("app: --version" PROPERTIES PASS_REGULAR_EXPRESSION "deltasph ${PROJECT_VERSION}")
-
-# sh -c runs the command and checks that its exit status is exactly the expected one.
+# expect_status.sh runs the command and passes only if its exit status is exactly the
+# expected one AND its output (stdout and stderr, matched as one string with grep -Ez,
+# so .* spans lines) matches the regular expression. Not PASS_REGULAR_EXPRESSION: with
+# it ctest ignores the exit status.
 function(expect_status name status regex)
-  add_test(NAME "app: ${name}"
-           COMMAND sh -c "\"$0\" \"$@\"; s=$?; test $s -eq ${status} || { echo exit status $s; exit 1; }" ${ARGN})
-  set_tests_properties("app: ${name}" PROPERTIES PASS_REGULAR_EXPRESSION "${regex}")
+  add_test(NAME "app: ${name}" COMMAND sh ${here}/expect_status.sh ${status} "${regex}" -- ${ARGN})
 endfunction()
 
+expect_status("--help prints the usage" 0 "Usage:.*deltasph run" ${app} --help)
+expect_status("--version" 0 "deltasph ${PROJECT_VERSION}" ${app} --version)
 expect_status("unknown key exits 1 naming it" 1 "--set fluid.nuu: unknown key" ${app} check ${tg} --set fluid.nuu=1)
 expect_status("missing case file exits 1" 1 "nope.toml: cannot open" ${app} check ${work}/nope.toml)
 expect_status("negative dx exits 1" 1 "resolution.dx: must be positive" ${app} run ${tg} --set resolution.dx=-0.1 --out ${work}/neg)
@@ -87,20 +85,21 @@ add_test(NAME "app: run draws vorticity pictures of render.size without a displa
                  ${app} ${cases}/cylinder.toml ${work}/pictures)
 
 # Checkpoints: a restart from a mid-run checkpoint and a restart after SIGTERM both give
-# the uninterrupted run's files byte for byte; damaged and foreign checkpoints exit 1.
+# the uninterrupted run's files byte for byte (PNG pictures and summary.json's counters
+# included); damaged and foreign checkpoints exit 1. The script's exit status decides.
 add_test(NAME "app: restarts reproduce the uninterrupted run bit for bit, SIGTERM included"
-         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/restart.sh ${app} ${cases}/cylinder.toml ${work}/restart)
-set_tests_properties("app: restarts reproduce the uninterrupted run bit for bit, SIGTERM included"
-                     PROPERTIES PASS_REGULAR_EXPRESSION "SIGTERM, then restart.*outputs identical"
-                                FAIL_REGULAR_EXPRESSION "FAILED")
+         COMMAND bash ${here}/restart.sh ${app} ${cases}/cylinder.toml ${work}/restart)
+
+# Ctrl-C: SIGINT after the first checkpoint exits 130 with a checkpoint of the step it
+# stopped at, and the restart from it ends with the uninterrupted run's ledger.csv.
+add_test(NAME "app: SIGINT exits 130 with a checkpoint that restarts to the uninterrupted run"
+         COMMAND bash ${here}/signal.sh ${app} ${cases}/cylinder.toml ${work}/sigint)
+
+# A whole run with ghosts at --threads 1 and --threads 2: the same files byte for byte.
+add_test(NAME "app: a run at --threads 1 and --threads 2 writes the same files byte for byte"
+         COMMAND bash ${here}/threads.sh ${app} ${cases}/cylinder.toml ${work}/threads)
 
 # A run driven to divergence (the body at 20 U crushes the fluid) exits 2 and keeps
-# its last good checkpoint, which a restart reads.
+# its last good checkpoint, which a restart reads, diverging again the same way (exit 2).
 add_test(NAME "app: a diverging run exits 2 and keeps its last good checkpoint"
-         COMMAND sh -c "\"$0\" run \"$1\" --set resolution.D_over_dx=8 --set body[0].motion.velocity=[20.0,0.0] --set time.end=1 --set time.checkpoint_every=0.05 --set render.enabled=false --set time.vtu_every=0 --out \"$2\" 2>\"$2.log\"; s=$?; cat \"$2.log\";
-                        test $s -eq 2 || exit 1;
-                        f=$(grep -o 'last good checkpoint is [^ ]*h5' \"$2.log\" | cut -d' ' -f5) && test -f \"$f\" &&
-                        \"$0\" run --restart \"$f\" 2>&1 | grep -q 'restarting from'"
-                 ${app} ${cases}/cylinder.toml ${work}/diverging)
-set_tests_properties("app: a diverging run exits 2 and keeps its last good checkpoint"
-                     PROPERTIES PASS_REGULAR_EXPRESSION "the last good checkpoint is .*checkpoint_0000[0-9][0-9].h5")
+         COMMAND bash ${here}/diverging.sh ${app} ${cases}/cylinder.toml ${work}/diverging)

@@ -1,96 +1,155 @@
-#!/bin/sh
+#!/usr/bin/env bash
 # Checkpoints and restarts end to end: a run continued from a mid-run checkpoint, and a
 # run stopped by SIGTERM then continued, both give the files of an uninterrupted run bit
-# for bit; damaged checkpoints and checkpoints of another case are refused with exit 1.
+# for bit (ledger.csv, forces.csv, ledger.h5, the .pvd series, every .vtu frame, every
+# PNG picture and summary.json's counters); damaged checkpoints and checkpoints of
+# another case are refused with exit 1. The exit status decides: 0 passed, 1 failed.
 # Usage: restart.sh DELTASPH CASE.toml WORK_DIR
-set -u
-app=$1
-case=$2
-work=$3
-rm -rf "$work"
-mkdir -p "$work"
-fail() {
-  echo "FAILED: $*"
-  exit 1
-}
-settings="--set resolution.D_over_dx=8 --set time.end=3.0 --set time.vtu_every=0.5
-  --set time.png_every=1.0 --set time.checkpoint_every=1.0 --set render.size=[400,100]"
+# shellcheck source=common.sh
+source "$(dirname "$0")/common.sh" "$@"
+shopt -s nullglob
+pid= # a run in the background, stopped if the test fails before it ends
+trap 'test -z "$pid" || kill "$pid" 2>/dev/null || true' EXIT
+settings=(--set resolution.D_over_dx=8 --set time.end=3.0 --set time.vtu_every=0.5
+  --set time.png_every=1.0 --set time.checkpoint_every=1.0 --set 'render.size=[400,100]')
 run() {
-  # shellcheck disable=SC2086 # the settings are words
-  "$app" run "$case" $settings "$@"
-}
-same_outputs() { # the files of two run folders agree byte for byte
-  for f in ledger.csv forces.csv particles.pvd trackers.pvd; do
-    cmp "$1/$f" "$2/$f" || fail "$f differs between $1 and $2"
-  done
-  for d in particles trackers body; do
-    for f in "$1/$d"/*.vtu; do
-      cmp "$f" "$2/$d/$(basename "$f")" || fail "$d/$(basename "$f") differs"
-    done
-  done
-  h5dump -d /Ps_V "$1/ledger.h5" | tail -n +2 >"$work/a.txt"
-  h5dump -d /Ps_V "$2/ledger.h5" | tail -n +2 >"$work/b.txt"
-  cmp "$work/a.txt" "$work/b.txt" || fail "ledger.h5 differs"
+  "$app" run "$case" "${settings[@]}" "$@"
 }
 
-run --out "$work/whole" 2>"$work/whole.log" || fail "the uninterrupted run: $(tail -3 "$work/whole.log")"
-ls "$work/whole/checkpoints" | grep -q 'checkpoint_0000[0-9][0-9].h5' || fail "no checkpoints"
-mid=$(ls "$work/whole/checkpoints" | head -n 1)
+# The figures of summary.json that a restart must reproduce, one "path value" a line:
+# the particle counts, steps, time step, the ledger's residuals, the extension's and the
+# trackers' counters and how many fluid particles got into a body. Wall times, speeds,
+# the restart's own step and the checkpoint's path are left out. Every key must be there.
+summary_figures() {
+  awk -v file="$1" '
+    BEGIN {
+      n = split("case status particles.fluid particles.ghost steps dt_s end_time_s " \
+                "final_relative_balance_residual max_relative_identity_residual " \
+                "max_relative_eq17_residual ghost_extension.shepard_fallbacks " \
+                "ghost_extension.mirror_nodes_without_fluid " \
+                "particles_inside_bodies.largest_count " \
+                "particles_inside_bodies.deepest_below_surface_dx trackers.count " \
+                "trackers.projections threads version", keys, " ")
+      for (k = 1; k <= n; k++) wanted[keys[k]] = 1
+    }
+    /^  "[^"]*": \{$/ { split($0, q, "\""); parent = q[2] "."; next }
+    /^  \}/ { parent = ""; next }
+    /^ +"[^"]*": / {
+      split($0, q, "\""); key = parent q[2]
+      value = $0; sub(/^[^:]*: /, "", value); sub(/,$/, "", value)
+      if (key in wanted) { print key, value; seen[key] = 1 }
+    }
+    END {
+      for (k = 1; k <= n; k++)
+        if (!(keys[k] in seen)) { print "MISSING " keys[k] " in " file; bad = 1 }
+      exit bad
+    }' "$1"
+}
+
+dump_ledger_h5() { # DIR OUT: the whole of DIR/ledger.h5 as text in OUT, less the first line (the file's name)
+  h5dump "$1/ledger.h5" >"$2.raw" || fail "h5dump $1/ledger.h5 exited with $?"
+  grep -q '^ *DATASET "t"' "$2.raw" || fail "the dump of $1/ledger.h5 has no dataset t"
+  tail -n +2 "$2.raw" >"$2"
+  test -s "$2" || fail "the dump of $1/ledger.h5 is empty"
+}
+
+same_outputs() { # the files of two run folders agree byte for byte
+  local f d n
+  for f in ledger.csv forces.csv particles.pvd body.pvd trackers.pvd; do
+    test -s "$1/$f" || fail "$1/$f is missing or empty"
+    cmp "$1/$f" "$2/$f" || fail "$f differs between $1 and $2"
+  done
+  for d in particles trackers body png; do
+    n=0
+    for f in "$1/$d"/*.vtu "$1/$d"/*.png; do
+      cmp "$f" "$2/$d/${f##*/}" || fail "$d/${f##*/} differs between $1 and $2"
+      n=$((n + 1))
+    done
+    test "$n" -gt 0 || fail "no files in $1/$d"
+  done
+  dump_ledger_h5 "$1" "$work/a.txt"
+  dump_ledger_h5 "$2" "$work/b.txt"
+  cmp "$work/a.txt" "$work/b.txt" || fail "ledger.h5 differs between $1 and $2"
+  summary_figures "$1/summary.json" >"$work/a.summary" || fail "$(cat "$work/a.summary")"
+  summary_figures "$2/summary.json" >"$work/b.summary" || fail "$(cat "$work/b.summary")"
+  diff "$work/a.summary" "$work/b.summary" || fail "summary.json differs between $1 and $2"
+  # The last checkpoint is the same one, in its own folder.
+  local last_a last_b
+  last_a=$(grep -o '"last_checkpoint": "[^"]*"' "$1/summary.json" | cut -d'"' -f4) || true
+  last_b=$(grep -o '"last_checkpoint": "[^"]*"' "$2/summary.json" | cut -d'"' -f4) || true
+  test -n "$last_a" || fail "$1/summary.json names no last checkpoint"
+  test "${last_a##*/}" = "${last_b##*/}" || fail "last checkpoints $last_a and $last_b"
+}
+
+run --out "$work/whole" 2>"$work/whole.log" || fail "the uninterrupted run: $(tail -n 3 "$work/whole.log")"
+checkpoints=("$work/whole/checkpoints"/checkpoint_[0-9][0-9][0-9][0-9][0-9][0-9].h5)
+test ${#checkpoints[@]} -ge 2 || fail "fewer than two checkpoints: ${checkpoints[*]}"
+mid=${checkpoints[0]##*/}
+pngs=("$work/whole/png"/*.png)
+test ${#pngs[@]} -ge 4 || fail "only ${#pngs[@]} pictures in $work/whole/png"
+echo "the uninterrupted run: ${#checkpoints[@]} checkpoints, ${#pngs[@]} pictures"
 
 # Continued from the first checkpoint, into a copy of the folder (the case is the checkpoint's).
 cp -r "$work/whole" "$work/again"
 "$app" run --restart "$work/again/checkpoints/$mid" 2>"$work/again.log" ||
-  fail "restart: $(tail -3 "$work/again.log")"
+  fail "restart: $(tail -n 3 "$work/again.log")"
 grep -q "restarting from" "$work/again.log" || fail "no restart message"
 same_outputs "$work/whole" "$work/again"
 # It went on from the checkpoint's step, not from the start (checkpoint_NNNNNN.h5).
-step=$(echo "$mid" | sed 's/checkpoint_0*\([0-9][0-9]*\)\.h5/\1/')
+step=${mid#checkpoint_}
+step=$((10#${step%.h5}))
 grep -q "\"restarted_from_step\": $step," "$work/again/summary.json" ||
   fail "summary does not say restarted from step $step"
 echo "restart from $mid: outputs identical"
 
 # A truncated checkpoint and one with a flipped byte are refused with exit 1.
 head -c 5000 "$work/whole/checkpoints/$mid" >"$work/truncated.h5"
-"$app" run --restart "$work/truncated.h5" --out "$work/bad" 2>"$work/bad.log"
-test $? -eq 1 || fail "a truncated checkpoint was not refused with 1"
+status=0
+"$app" run --restart "$work/truncated.h5" --out "$work/bad" 2>"$work/bad.log" || status=$?
+test $status -eq 1 || fail "a truncated checkpoint gave exit status $status, not 1: $(cat "$work/bad.log")"
 grep -q "truncated.h5" "$work/bad.log" || fail "the message does not name the file"
 cp "$work/whole/checkpoints/$mid" "$work/flipped.h5"
 size=$(wc -c <"$work/flipped.h5")
 printf '\377' | dd of="$work/flipped.h5" bs=1 seek=$((size - 20000)) conv=notrunc 2>/dev/null
-"$app" run --restart "$work/flipped.h5" --out "$work/bad" 2>"$work/bad.log"
-test $? -eq 1 || fail "a damaged checkpoint was not refused with 1"
+status=0
+"$app" run --restart "$work/flipped.h5" --out "$work/bad" 2>"$work/bad.log" || status=$?
+test $status -eq 1 || fail "a damaged checkpoint gave exit status $status, not 1: $(cat "$work/bad.log")"
 cat "$work/bad.log"
 # A checkpoint of another case is refused, quoting what differs.
-run --restart "$work/whole/checkpoints/$mid" --set fluid.Re=100 --out "$work/bad" 2>"$work/bad.log"
-test $? -eq 1 || fail "a checkpoint of another case was not refused with 1"
+status=0
+run --restart "$work/whole/checkpoints/$mid" --set fluid.Re=100 --out "$work/bad" 2>"$work/bad.log" || status=$?
+test $status -eq 1 || fail "a checkpoint of another case gave exit status $status, not 1"
 grep -q "another case" "$work/bad.log" || fail "no 'another case' in: $(cat "$work/bad.log")"
 cat "$work/bad.log"
 
 # Restarting into a folder without the run's series is refused before anything is written.
-"$app" run --restart "$work/whole/checkpoints/$mid" --out "$work/elsewhere" 2>"$work/bad.log"
-test $? -eq 1 || fail "a restart into another folder was not refused with 1"
+status=0
+"$app" run --restart "$work/whole/checkpoints/$mid" --out "$work/elsewhere" 2>"$work/bad.log" || status=$?
+test $status -eq 1 || fail "a restart into another folder gave exit status $status, not 1"
 grep -q "particles.pvd is missing" "$work/bad.log" || fail "no reason in: $(cat "$work/bad.log")"
 test ! -e "$work/elsewhere" || fail "the refused restart wrote into $work/elsewhere"
 
 # SIGTERM after the first checkpoint: exit 143, a checkpoint, then a restart that ends
 # with the files of the uninterrupted run.
-# shellcheck disable=SC2086
-"$app" run "$case" $settings --out "$work/stopped" 2>"$work/stopped.log" &
-pid=$! # deltasph itself, not a subshell
+"$app" run "$case" "${settings[@]}" --out "$work/stopped" 2>"$work/stopped.log" &
+pid=$! # deltasph itself, not a subshell (as `run ... &` would be: a function runs in one)
 waited=0
-while ! ls "$work/stopped/checkpoints" 2>/dev/null | grep -q h5; do
+while ! compgen -G "$work/stopped/checkpoints/checkpoint_[0-9]*.h5" >/dev/null; do
+  kill -0 $pid 2>/dev/null || fail "the run ended before its first checkpoint: $(tail -n 3 "$work/stopped.log")"
   sleep 0.1
   waited=$((waited + 1))
   test $waited -lt 600 || fail "no checkpoint after 60 s"
 done
 kill -TERM $pid
-wait $pid
-status=$?
-test $status -eq 143 || fail "SIGTERM gave exit status $status, not 143: $(tail -3 "$work/stopped.log")"
+status=0
+wait $pid || status=$?
+pid=
+test $status -eq 143 || fail "SIGTERM gave exit status $status, not 143: $(tail -n 3 "$work/stopped.log")"
 grep -q "stopped by SIGTERM" "$work/stopped.log" || fail "no message"
-last=$(grep -o '"last_checkpoint": "[^"]*"' "$work/stopped/summary.json" | cut -d'"' -f4)
+grep -q '"status": "interrupted"' "$work/stopped/summary.json" || fail "the summary does not say interrupted"
+last=$(grep -o '"last_checkpoint": "[^"]*"' "$work/stopped/summary.json" | cut -d'"' -f4) || true
 test -f "$last" || fail "the summary names no checkpoint"
 echo "stopped: $(grep 'stopped by' "$work/stopped.log")"
-"$app" run --restart "$last" 2>"$work/resumed.log" || fail "resume: $(tail -3 "$work/resumed.log")"
+"$app" run --restart "$last" 2>"$work/resumed.log" || fail "resume: $(tail -n 3 "$work/resumed.log")"
 same_outputs "$work/whole" "$work/stopped"
 echo "SIGTERM, then restart from $(basename "$last"): outputs identical"

@@ -33,8 +33,10 @@ target_link_libraries(render_gl_first PRIVATE
   -Wl,--no-as-needed OpenGL::OpenGL -Wl,--as-needed deltasph_render)
 foreach(case shims_hidden gl_first)
   set(name "render: an executable set up wrongly (${case}) is told how to fix it")
-  add_test(NAME "${name}" COMMAND render_${case})
-  set_tests_properties("${name}" PROPERTIES
-    PASS_REGULAR_EXPRESSION "refused: .*deltasph_enable_rendering"
-    ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+  # Exit 0 only if it refused and wrote no picture (not_set_up.cpp); expect_status.sh
+  # requires that status and the message both.
+  add_test(NAME "${name}"
+           COMMAND sh ${PROJECT_SOURCE_DIR}/tests/app/expect_status.sh 0 "refused: .*deltasph_enable_rendering"
+                   -- $<TARGET_FILE:render_${case}>)
+  set_tests_properties("${name}" PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
 endforeach()

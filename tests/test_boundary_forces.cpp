@@ -1,0 +1,116 @@
+// Boundary physics that the ledger's identities cannot see: forces summed over the
+// fluid-ghost pairs (eq. 12) against independent numbers, buoyancy, added mass and the
+// wall shear of Poiseuille flow, each of which needs the right p_g, u_B and a_B.
+#include "boundary_scene.hpp"
+#include "initial_conditions.hpp"
+#include "simulation.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+using namespace dsph;
+using namespace dsph::boundary_test;
+
+namespace {
+
+Case::Body circle(const std::string& name, const Vec& centre, double radius) {
+  Case::Body b;
+  b.shape.name = name;
+  b.shape.shape = "circle";
+  b.shape.center = centre;
+  b.shape.radius = radius;
+  return b;
+}
+
+} // namespace
+
+// Archimedes: the fluid at rest pushes a submerged body up with rho0 g A. Only the
+// ghosts' pressure (eq. 3-4, dp/dn = rho0 g.n) holds the pressure difference between
+// the body's top and bottom. Measured, once the start's transient has settled (mean
+// over t in [1, 2]): +11.4 % at dx = 1/20 (R = 4 dx), +6.6 % at 1/40, +4.3 % at 1/80
+// (outside CI), so the force converges, at order 0.6-0.8, but is not yet within 1 % at
+// these resolutions. At t = 0 the landed scene gives 0.85, 0.92, 0.76, 0.75 of rho0 g A
+// at dx = 1/20 ... 1/160: the dx/2 gap that the lattice keeps free round the body does
+// not shrink against h, so that figure does not converge at all (issue 15).
+// The limits are the measured errors plus 1 % of rho0 g A.
+TEST_CASE("Buoyancy: a body at rest in the hydrostatic tank is pushed up by rho0 g A") {
+  const double g = 1.0, R = 0.2;
+  const double buoyancy = 1.0 * g * M_PI * R * R;
+  auto settled_lift = [&](double dx) {
+    Case c;
+    c.domain = Domain{{0.0, 0.0}, {2.0, 1.0}, {false, false}};
+    c.resolution.dx = dx;
+    c.fluid.c0 = 10.0;
+    c.fluid.nu = 0.01;
+    c.fluid.gravity = Vec(0.0, -g);
+    c.initial.flow = InitialFlow::hydrostatic;
+    c.bodies = {circle("disc", Vec(1.0, 0.5), R)};
+    c.time.end = 2.0;
+    Simulation sim = make_simulation(c);
+    run_to(sim, 1.0);
+    double lift = 0.0;
+    long samples = 0;
+    sim.set_stage_observer([&](double, const StagePowers& p) {
+      // The force of the fluid on the body is minus that of the body on the fluid.
+      lift -= p.force[0].pressure[1] + p.force[0].viscous[1];
+      ++samples;
+    });
+    run_to(sim, 2.0);
+    CHECK(sim.extension_counts().empty == 0);
+    return lift / static_cast<double>(samples);
+  };
+  const double coarse = settled_lift(1.0 / 20) / buoyancy - 1.0;
+  const double fine = settled_lift(1.0 / 40) / buoyancy - 1.0;
+  WARN("buoyancy of a disc R = 0.2, mean over t in [1, 2]: "
+       << 100 * coarse << " % off rho0 g A at dx = 1/20, " << 100 * fine << " % at 1/40");
+  CHECK(std::abs(coarse) < 0.124);
+  CHECK(std::abs(fine) < 0.076);
+  CHECK(std::abs(fine) < 0.7 * std::abs(coarse));
+}
+
+// A circle accelerated from rest in fluid at rest: potential flow gives the pressure
+// force -m_a a with the added mass m_a = rho0 pi R^2 unbounded. In a closed tank the
+// fluid the body displaces must flow back past it, which raises m_a: for a circle at the
+// centre of a circular tank of radius R_o, m_a = rho0 pi R^2 (R_o^2 + R^2)/(R_o^2 - R^2),
+// 1.016-1.020 for R_o between the square tank's half side (10 R) and its equal-area
+// radius (11.3 R); 1.018 is taken. The ramp law's acceleration rises and falls
+// smoothly over t_ramp = 0.5 s, in which the body moves only 0.05 R, so the drag (~U^2) stays
+// below 1 % of the inertial force; with nu = 0 there is no Stokes layer either. The
+// acoustic time of the tank, L / c0 = 0.1 s, is a fifth of t_ramp. Measured: 1.008
+// at D/dx = 10 (and 1.009 at 16 with t_ramp = 1 s).
+TEST_CASE("Added mass: a circle accelerated from rest feels -rho0 pi R^2 a, tank included") {
+  const double R = 0.1, t_ramp = 0.5, U = 0.1 * R / t_ramp;
+  Case c;
+  c.domain = Domain{{0.0, 0.0}, {2.0, 2.0}, {false, false}};
+  c.resolution.dx = 2.0 * R / 10;
+  c.fluid.c0 = 10.0;
+  c.fluid.nu = 0.0;
+  c.reference.U = 1.0;
+  c.reference.L = 2.0 * R;
+  Case::Body b = circle("disc", Vec(1.0, 1.0), R);
+  b.motion.law = MotionLawKind::ramp;
+  b.motion.velocity = Vec(U, 0.0);
+  b.motion.t_ramp = t_ramp;
+  c.bodies = {b};
+  c.time.end = t_ramp;
+  Simulation sim = make_simulation(c);
+  const double added_mass = c.fluid.rho0 * M_PI * R * R * 1.018;
+  // Least-squares fit F = -m a over the middle of the ramp (tau in [0.2, 0.8]), where the
+  // acceleration is at least 35 % of its peak; a = a_B from the motion law.
+  double fa = 0.0, aa = 0.0;
+  sim.set_stage_observer([&](double t, const StagePowers& p) {
+    const double tau = t / t_ramp;
+    if (tau < 0.2 || tau > 0.8)
+      return;
+    const double a = rigid_state(b.motion, t).acceleration[0];
+    const double F = -p.force[0].pressure[0]; // of the fluid on the body
+    fa += F * a;
+    aa += a * a;
+  });
+  run_to(sim, t_ramp);
+  const double measured = -fa / aa;
+  WARN("added mass of a circle at D/dx = 10 in a 20 R square tank: "
+       << measured / (c.fluid.rho0 * M_PI * R * R) << " rho0 pi R^2 (expected 1.018)");
+  CHECK(measured == Approx(added_mass).epsilon(0.05));
+}
