@@ -134,8 +134,10 @@ TEST_CASE("Poiseuille flow between plates: the series solution within 2 % of u_m
 // The paper's settings (h/dx = 2) with each viscous extension. The walls hold the
 // driving force: the viscous force of the ghosts on the fluid (eq. 12) per unit wall
 // length is the wall shear of the series solution, rho0 F L / 2 within 0.6 % at t = 0.5
-// (5 diffusion times L^2 / (pi^2 nu)), whatever the profile's error. A wrong u_g^V, a
-// missing mu or a missing ghost term moves it. The profile's own error at h/dx = 2 is
+// (5 diffusion times L^2 / (pi^2 nu)), whatever the profile's error: a force sum of
+// eq. (12) that is not the momentum the ghosts give the fluid (a missing mu, a lost
+// term) moves it. A wrong u_g^V moves the profile instead, which the second check
+// guards. The profile's own error at h/dx = 2 is
 // the lattice error of the viscous operator plus that of the extension; measured at
 // t = 0.5 (max over the fluid, of u_max): u0m 10.2 %, noslip_mirror 4.1 %,
 // normal_kept 10.2 %. The limits are these plus 1 % of u_max, so that the figures behind
