@@ -2,6 +2,7 @@
 // would hold and cost.
 #include "commands.hpp"
 
+#include "body_clearance.hpp"
 #include "case_file.hpp"
 #include "geometry/case_scene.hpp"
 #include "geometry/scene.hpp"
@@ -28,6 +29,7 @@ int check_command(const Options& options) {
   const Case& c = loaded.data;
   const geometry::Scene scene = geometry::build_scene(c);
   const TimeStep ts = choose_time_step(c);
+  check_motion_clearance(geometry::make_solids(c, scene), c.domain, ts.dt, ts.steps);
   std::size_t ghosts = 0;
   for (const geometry::Solid& s : scene.solids)
     ghosts += s.ghost_count();

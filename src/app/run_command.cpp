@@ -4,6 +4,7 @@
 #include "commands.hpp"
 
 #include "atomic_file.hpp"
+#include "body_clearance.hpp"
 #include "case_file.hpp"
 #include "csv_table.hpp"
 #include "geometry/case_scene.hpp"
@@ -110,7 +111,10 @@ RunOutcome run_case(const io::LoadedCase& loaded, const std::filesystem::path& o
   const Case& c = loaded.data;
   const geometry::Scene scene =
       geometry::build_scene(c); // checks the geometry before anything runs
-  Simulation sim(c, initial_particles(c, scene.fluid), geometry::make_solids(c, scene));
+  std::vector<Solid> solids = geometry::make_solids(c, scene);
+  const TimeStep steps = choose_time_step(c);
+  check_motion_clearance(solids, c.domain, steps.dt, steps.steps); // and the bodies' paths
+  Simulation sim(c, initial_particles(c, scene.fluid), std::move(solids));
   const TimeStep& ts = sim.time_step();
   RunRecord record(c.time.vtu_every, c.time.png_every, c.time.checkpoint_every, ts.dt);
   record.ledger.columns = ledger_columns(sim.solid_names());

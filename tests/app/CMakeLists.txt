@@ -26,6 +26,15 @@ expect_status("check builds a polygon body and the walls" 0 "solid wing .* body 
 expect_status("check builds an STL body" 0 "solid prism .* ghosts" ${app} check ${cases}/square_prism.toml)
 expect_status("a self-intersecting polygon exits 1 naming the file" 1 "bowtie.poly.*intersect" ${app} check ${CMAKE_CURRENT_SOURCE_DIR}/data/bowtie.toml)
 expect_status("a body outside the tank exits 1" 1 "not inside the tank" ${app} check ${cases}/square_prism.toml --set body[0].center=[0.2,2])
+# A motion that carries the body into the wall before time.end: the cylinder's front
+# reaches x = 22 at tU/D = 20 (after the ramp its centre is at 1.5 + t), so check and
+# run both refuse tU/D = 30 before anything runs.
+expect_status("a body carried out of the tank is refused by check, naming the time" 1
+              "body 'cylinder': its motion carries it to the tank's wall x = 22 at t = 20 s"
+              ${app} check ${cases}/cylinder.toml --set time.end=30)
+expect_status("a body carried out of the tank is refused by run before it starts" 1
+              "wall x = 22 at t = 20 s"
+              ${app} run ${cases}/cylinder.toml --set time.end=30 --out ${work}/leaves)
 
 # The convergence study in miniature: two resolutions of the moving cylinder over the
 # start, each in its own folder, and convergence.csv with a finite observed order.
