@@ -1,6 +1,6 @@
 // Boundary physics that the ledger's identities cannot see: forces summed over the
-// fluid-ghost pairs (eq. 12) against independent numbers, buoyancy, added mass and the
-// wall shear of Poiseuille flow, each of which needs the right p_g, u_B and a_B.
+// fluid-ghost pairs (eq. 12) against independent numbers: buoyancy of a body at rest and
+// the added mass of one accelerated from rest (which needs the ghosts' u_B).
 #include "boundary_scene.hpp"
 #include "initial_conditions.hpp"
 #include "simulation.hpp"
@@ -25,15 +25,17 @@ Case::Body circle(const std::string& name, const Vec& centre, double radius) {
 
 } // namespace
 
-// Archimedes: the fluid at rest pushes a submerged body up with rho0 g A. Only the
-// ghosts' pressure (eq. 3-4, dp/dn = rho0 g.n) holds the pressure difference between
-// the body's top and bottom. Measured, once the start's transient has settled (mean
-// over t in [1, 2]): +11.4 % at dx = 1/20 (R = 4 dx), +6.6 % at 1/40, +4.3 % at 1/80
-// (outside CI), so the force converges, at order 0.6-0.8, but is not yet within 1 % at
-// these resolutions. At t = 0 the landed scene gives 0.85, 0.92, 0.76, 0.75 of rho0 g A
-// at dx = 1/20 ... 1/160: the dx/2 gap that the lattice keeps free round the body does
-// not shrink against h, so that figure does not converge at all (issue 15).
-// The limits are the measured errors plus 1 % of rho0 g A.
+// Archimedes: the fluid at rest pushes a submerged body up with rho0 g A. Once settled
+// the fluid is in equilibrium, which fixes the force the body gives it: without the
+// Neumann term of eq. (3)-(4) (p_g = p*) the figures below come out the same to six
+// digits, so this checks the force sum of eq. (12) and the scene, and the hydrostatic
+// tank test guards the Neumann term (5.3 % off without it). Measured, once the start's transient
+// has settled (mean over t in [1, 2]): +11.4 % at dx = 1/20 (R = 4 dx), +6.6 % at 1/40, +4.3 % at
+// 1/80 (outside CI), so the force converges, at order 0.6-0.8, but is not yet within 1 % at these
+// resolutions. At t = 0 the landed scene gives 0.85, 0.92, 0.76, 0.75 of rho0 g A at dx = 1/20 ...
+// 1/160: the dx/2 gap that the lattice keeps free round the body does not shrink against h, so that
+// figure does not converge at all (issue 15). The limits are the measured errors plus 1 % of rho0 g
+// A.
 TEST_CASE("Buoyancy: a body at rest in the hydrostatic tank is pushed up by rho0 g A") {
   const double g = 1.0, R = 0.2;
   const double buoyancy = 1.0 * g * M_PI * R * R;
