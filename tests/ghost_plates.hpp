@@ -105,11 +105,20 @@ inline Vec at(const PerAxis<std::vector<double>>& v, std::size_t g) {
   return Vec(v[0][g], v[1][g]);
 }
 
-// Moves a simulation to time t (the state unchanged), where the bodies' motion is not at rest.
-inline void set_time(Simulation& sim, double t) {
+// Fluid at rest at the uniform pressure p0.
+inline FluidParticles fluid_at_rest(const Case& c, const std::vector<Vec>& x, double p0) {
+  return fluid_at(
+      c, x, [=](const Vec&) { return p0; }, [](const Vec&) { return Vec(0.0, 0.0); });
+}
+
+// Evaluates one stage at time t with the state unchanged, where the bodies' motion is not
+// at rest: sim.ghosts() then holds the ghosts' extended fields at t.
+inline void evaluate_at(Simulation& sim, double t) {
   SimulationSnapshot s = sim.snapshot();
   s.t = t;
   sim.restore(s);
+  std::vector<double> dydt;
+  sim.derivative(dydt);
 }
 
 // omega z x r.

@@ -66,14 +66,8 @@ TEST_CASE("Neumann pressure, eq. (3)-(4): an accelerating plate", "[ghost_extens
   // Fluid at rest at uniform pressure on the plate's fluid side, where the plate is at t.
   const std::vector<Vec> x =
       lattice(c.domain, [&](const Vec& p) { return (p - centre - moved).dot(n) > 0.0; });
-  Simulation sim(
-      c,
-      fluid_at(
-          c, x, [&](const Vec&) { return p0; }, [](const Vec&) { return Vec(0.0, 0.0); }),
-      solids);
-  set_time(sim, t);
-  std::vector<double> dydt;
-  sim.derivative(dydt);
+  Simulation sim(c, fluid_at_rest(c, x, p0), solids);
+  evaluate_at(sim, t);
   const GhostParticles& g = sim.ghosts();
   REQUIRE(g.size() == 6 * layers);
   double p_error = 0.0, u_error = 0.0, a_error = 0.0;
@@ -124,14 +118,8 @@ TEST_CASE("Neumann pressure, eq. (3)-(4): a turning plate with a_B = a_c + alpha
   const Vec centre_now = origin + R(centre - reference);
   const std::vector<Vec> x =
       lattice(c.domain, [&](const Vec& p) { return (p - centre_now).dot(n) > 0.0; });
-  Simulation sim(
-      c,
-      fluid_at(
-          c, x, [&](const Vec&) { return p0; }, [](const Vec&) { return Vec(0.0, 0.0); }),
-      solids);
-  set_time(sim, t);
-  std::vector<double> dydt;
-  sim.derivative(dydt);
+  Simulation sim(c, fluid_at_rest(c, x, p0), solids);
+  evaluate_at(sim, t);
   const GhostParticles& g = sim.ghosts();
   REQUIRE(g.size() == s.ghost_position.size());
   double x_error = 0.0, u_error = 0.0, a_error = 0.0, p_error = 0.0;
