@@ -32,6 +32,8 @@ std::vector<dsph::Solid> make_solids(const Case& c, const Scene& scene) {
     s.surface_point = g.surface_point;
     s.normal = g.normal;
     s.mirror_node = g.mirror_node;
+    s.sight_normal = g.sight_normal;
+    s.sight_plane = g.sight_plane;
     solids.push_back(std::move(s));
   }
   return solids;

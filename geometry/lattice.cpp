@@ -3,6 +3,7 @@
 #include "lattice.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <sstream>
 
 namespace dsph::geometry {
@@ -44,6 +45,8 @@ Lattice make_lattice(const Domain& domain, double dx) {
 
 void GhostLayer::append(const GhostLayer& o) {
   position.insert(position.end(), o.position.begin(), o.position.end());
+  sight_normal.insert(sight_normal.end(), o.sight_normal.begin(), o.sight_normal.end());
+  sight_plane.insert(sight_plane.end(), o.sight_plane.begin(), o.sight_plane.end());
   surface_point.insert(surface_point.end(), o.surface_point.begin(), o.surface_point.end());
   normal.insert(normal.end(), o.normal.begin(), o.normal.end());
   mirror_node.insert(mirror_node.end(), o.mirror_node.begin(), o.mirror_node.end());
@@ -51,7 +54,7 @@ void GhostLayer::append(const GhostLayer& o) {
 
 GhostLayer body_ghosts(const Shape& shape, const Lattice& lattice, double depth,
                        std::vector<char>& not_fluid) {
-  const double dx = lattice.dx, eps = kTolerance * dx, clearance = 0.5 * dx;
+  const double dx = lattice.dx, eps = kTolerance * dx, clearance = 0.5 * dx, h = 0.5 * depth;
   const Box box = shape.bounds();
   // A body lies inside the tank and the lattice keeps dx/2 from the tank's sides, so along
   // a periodic axis no periodic image of a body comes nearer than dx/2 to a lattice point:
@@ -75,10 +78,20 @@ GhostLayer body_ghosts(const Shape& shape, const Lattice& lattice, double depth,
       const SurfacePoint s = shape.nearest(p, hint);
       // A point on the surface is solid: its mirror is itself, still a valid node.
       const bool solid = s.inside || s.distance <= eps;
-      if (solid || s.distance < clearance - eps)
+      if (solid)
         not_fluid[lattice.flat(i, j)] = 1;
-      if (solid && s.distance <= depth + eps)
-        row.add(p, s.point, s.normal);
+      if (!solid || s.distance > depth + eps)
+        continue;
+      const std::optional<SurfacePoint> other = shape.second_face(p, s, depth);
+      if (!other) {
+        row.add(p, s.point, s.normal, h);
+        continue;
+      }
+      const Vec split = s.normal - other->normal;
+      const double plane = s.distance - other->distance;
+      // Ties (a point exactly on the dividing line) go to the first of the two.
+      row.add(p, s.point, s.normal, split, plane - eps);
+      row.add(p, other->point, other->normal, Vec(-split), -(plane - eps));
     }
   }
   for (const GhostLayer& row : rows)
@@ -109,7 +122,7 @@ GhostLayer wall_ghosts(const Lattice& lattice, const Domain& domain, double dept
       const double d = (surface - p).norm();
       if (d == 0.0 || d > depth + eps)
         continue; // inside the tank, or deeper than the layer
-      ghosts.add(p, surface, (surface - p) / d);
+      ghosts.add(p, surface, (surface - p) / d, 0.5 * depth);
     }
   }
   return ghosts;

@@ -42,23 +42,46 @@ Lattice make_lattice(const Domain& domain, double dx);
 // Ghost particles in world coordinates; normal: unit, at the surface point, into the fluid.
 struct GhostLayer {
   std::vector<Vec> position, surface_point, normal, mirror_node;
+  // Solid::sight_normal and sight_plane: fluid at r sees the ghost when
+  // (r - r_g) . sight_normal > sight_plane.
+  std::vector<Vec> sight_normal;
+  std::vector<double> sight_plane;
 
   std::size_t size() const { return position.size(); }
   // The mirror node of Marrone et al. (2011): the reflection of r_g through r_s, where
   // eq. (4) interpolates (p*, u*) and from which it extrapolates p_g along r* - r_s.
-  void add(const Vec& ghost, const Vec& surface, const Vec& unit_normal) {
+  // Seen, as GhostParticles::sight_planes has it by default, from wherever the fluid
+  // lies less than h behind the tangent at r_s.
+  void add(const Vec& ghost, const Vec& surface, const Vec& unit_normal, double h) {
+    add(ghost, surface, unit_normal, unit_normal, (surface - ghost).dot(unit_normal) - h);
+  }
+  // A ghost with its own sight rule.
+  void add(const Vec& ghost, const Vec& surface, const Vec& unit_normal, const Vec& sight,
+           double plane) {
     position.push_back(ghost);
     surface_point.push_back(surface);
     normal.push_back(unit_normal);
     mirror_node.push_back(2.0 * surface - ghost);
+    sight_normal.push_back(sight);
+    sight_plane.push_back(plane);
   }
   void append(const GhostLayer& o);
 };
 
 // The ghosts of one body: the lattice points inside it (or on its surface) down to `depth`
-// below the surface, all its interior points when it is thinner than that. Marks in
+// = 2h below the surface, all its interior points when it is thinner than that. Marks in
 // `not_fluid` (one flag per tank lattice point, Lattice::flat) every point inside the body
-// or closer than dx/2 to its surface.
+// or on its surface: the lattice is cut at the surface itself, so that fluid and ghosts
+// together fill every kernel support round the body.
+//
+// A lattice point within 2h of two faces of the surface (at a corner, in a thin tip, at
+// an end of small radius) is
+// two ghosts at the same place, one mirrored through each face (Shape::second_face; at
+// the corner itself the mirror goes through the corner point, Marrone et al. 2011),
+// and a fluid particle sees the one whose face it lies further in front of:
+// (r - r_A) . n_A > (r - r_B) . n_B, i.e. (r - r_g) . (n_A - n_B) > d_A - d_B with d the
+// ghost's distance to each face. Each particle sees exactly one of the two, so the volume
+// the pair stands for is counted once, never dropped.
 GhostLayer body_ghosts(const Shape& shape, const Lattice& lattice, double depth,
                        std::vector<char>& not_fluid);
 

@@ -50,6 +50,8 @@ void store_ghosts(Solid& solid, GhostLayer&& g) {
   solid.surface_point = std::move(g.surface_point);
   solid.normal = std::move(g.normal);
   solid.mirror_node = std::move(g.mirror_node);
+  solid.sight_normal = std::move(g.sight_normal);
+  solid.sight_plane = std::move(g.sight_plane);
 }
 
 void store_nodes(Solid& solid, BodyNodes&& nodes) {

@@ -51,6 +51,9 @@ struct Solid {
   // point of the surface, normal the unit normal there pointing into the fluid, and
   // mirror_node r* = 2 r_s - r_g the interpolation node in the fluid (eq. 4 uses r* - r_s).
   std::vector<Vec> ghost_position, surface_point, normal, mirror_node;
+  // Where the fluid sees each ghost from (dsph::Solid::sight_normal; see body_ghosts).
+  std::vector<Vec> sight_normal;
+  std::vector<double> sight_plane;
 
   std::size_t ghost_count() const { return ghost_position.size(); }
 };

@@ -4,6 +4,7 @@
 
 #include "outline.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -88,6 +89,55 @@ std::unique_ptr<Shape> make_shape(const OutlineSpec& spec) {
   }
   throw InputError(who + ": unknown shape '" + spec.shape +
                    "'; known shapes are circle, ellipse, polygon, stl");
+}
+
+// Every edge of the outline within reach is visited (the scene asks once per ghost). An
+// edge is another face when part of it within reach lies more than h = reach / 2 behind
+// the tangent at the nearest point, or when it faces away from that tangent (the far
+// side of a thin tip, whose fluid lies further behind as it leaves the surface): fluid
+// beside it would not see the ghost through the nearest face (GhostParticles::
+// sight_planes). Of such edges, the one whose own nearest point is closest gives it.
+std::optional<SurfacePoint> Shape::second_face(const Vec& p, const SurfacePoint& nearest,
+                                               double reach) const {
+  const double hidden_below = nearest.distance - 0.5 * reach;
+  const std::vector<Vec>& loop = outline();
+  std::optional<SurfacePoint> best;
+  for (std::size_t k = 0; k < loop.size(); ++k) {
+    const Vec& a = loop[k];
+    const Vec& b = loop[k + 1 == loop.size() ? 0 : k + 1];
+    const Vec e = b - a, ap = a - p;
+    const double e2 = e.squaredNorm();
+    // The part a + t e, t in [t0, t1], of the edge within reach of p.
+    const double half_b = e.dot(ap);
+    const double disc = half_b * half_b - e2 * (ap.squaredNorm() - reach * reach);
+    if (disc < 0.0)
+      continue;
+    const double root = std::sqrt(disc);
+    const double t0 = std::max(0.0, (-half_b - root) / e2);
+    const double t1 = std::min(1.0, (-half_b + root) / e2);
+    if (t0 > t1)
+      continue;
+    const double behind =
+        std::min((a + t0 * e - p).dot(nearest.normal), (a + t1 * e - p).dot(nearest.normal));
+    const Vec edge_normal = Vec(e.y(), -e.x()) / std::sqrt(e2); // right of a CCW edge
+    if (behind >= hidden_below && edge_normal.dot(nearest.normal) >= 0.0)
+      continue;
+    const double t = std::clamp(-half_b / e2, 0.0, 1.0);
+    SurfacePoint s;
+    s.point = a + t * e;
+    s.distance = (s.point - p).norm();
+    s.inside = true;
+    if (best && s.distance >= best->distance)
+      continue;
+    if (t > 0.0 && t < 1.0)
+      s.normal = edge_normal;
+    else if (s.distance > 1e-12 * std::sqrt(e2))
+      s.normal = (s.point - p) / s.distance;
+    else
+      continue;
+    best = s;
+  }
+  return best;
 }
 
 } // namespace dsph::geometry

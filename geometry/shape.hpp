@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,16 @@ public:
   // Nearest surface point of p. Safe to call from several threads at once; `hint` is the
   // caller's own cache (start it at 0) that speeds up queries of neighbouring points.
   virtual SurfacePoint nearest(const Vec& p, std::size_t& hint) const = 0;
+  // For a point p inside the body whose nearest surface point is `nearest`: the nearest
+  // point of another face within `reach` (= 2h) of p, a face part of which lies more
+  // than h behind the tangent at `nearest` or which faces away from it, so that the
+  // fluid beside it would not see a ghost at p mirrored through `nearest` (the other
+  // side of a corner, of a thin tip, or of an end whose radius is small against h, as
+  // the paper's ellipse's). None on a curve whose radius is not small against h. Found
+  // on the outline polygon; distance and normal as in nearest(), and where that point is
+  // a vertex, the normal is the direction from p to it.
+  std::optional<SurfacePoint> second_face(const Vec& p, const SurfacePoint& nearest,
+                                          double reach) const;
 };
 
 // "body 'wing'" or "polygon file 'wing.poly' (body 'wing')": how messages name a body.

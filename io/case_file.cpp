@@ -103,16 +103,19 @@ InitialFlow initial_flow(const CaseReader& in) {
           "unknown initial flow '" + name + "' (known: rest, taylor_green, hydrostatic)");
 }
 
-ViscousExtension viscous_extension(const CaseReader& in) {
-  const std::string name = in.text("scheme.viscous_extension");
+// The entry of `table` (rows with .name and .value) named by the text at `key`; refused
+// with the known names otherwise.
+template <class Table>
+auto named_choice(const CaseReader& in, const std::string& key, const Table& table,
+                  const std::string& what) -> decltype(table.front().value) {
+  const std::string name = in.text(key);
   std::string known;
-  for (const ViscousExtensionName& e : viscous_extensions()) {
-    if (name == e.name)
-      return e.value;
-    known += (known.empty() ? "" : ", ") + std::string(e.name);
+  for (const auto& row : table) {
+    if (name == row.name)
+      return row.value;
+    known += (known.empty() ? "" : ", ") + std::string(row.name);
   }
-  in.fail("scheme.viscous_extension",
-          "unknown viscous extension '" + name + "' (known: " + known + ")");
+  in.fail(key, "unknown " + what + " '" + name + "' (known: " + known + ")");
 }
 
 std::filesystem::path resolve(const std::filesystem::path& directory, const std::string& file) {
@@ -301,7 +304,9 @@ Case read_case(CaseReader& in, const std::filesystem::path& directory) {
   if (!(c.time.checkpoint_every >= 0.0))
     in.fail("time.checkpoint_every", "must not be negative");
   read_trackers(in, c);
-  c.scheme.viscous_extension = viscous_extension(in);
+  c.scheme.viscous_extension =
+      named_choice(in, "scheme.viscous_extension", viscous_extensions(), "viscous extension");
+  c.scheme.shifting = named_choice(in, "scheme.shifting", shifting_laws(), "shifting");
 
   for (int a = 0; a < dim; ++a) {
     if (!c.domain.periodic[a])

@@ -73,6 +73,7 @@ void check_frame(const ParticleFrame& f) {
   check_length(f.mass, "mass", n);
   check_length(f.volume, "volume", n);
   check_length(f.neighbours, "neighbours", n);
+  check_length(f.kernel_sum, "kernel_sum", n);
   check_length(f.mirror_x, "mirror_x", n);
   check_length(f.mirror_y, "mirror_y", n);
   check_length(f.normal_x, "normal_x", n);
@@ -192,6 +193,7 @@ void write_vtu(const ParticleFrame& f, const std::string& path) {
   data->AddArray(scalar_array<vtkDoubleArray>("mass", f.mass));
   data->AddArray(scalar_array<vtkDoubleArray>("volume", f.volume));
   data->AddArray(scalar_array<vtkIntArray>("neighbours", f.neighbours));
+  data->AddArray(scalar_array<vtkDoubleArray>("kernel_sum", f.kernel_sum));
   data->AddArray(vector_array("mirror_node", f.mirror_x, f.mirror_y));
   data->AddArray(vector_array("normal", f.normal_x, f.normal_y));
   data->AddArray(vector_array("u_B", f.uB_x, f.uB_y));

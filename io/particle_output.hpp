@@ -12,17 +12,18 @@ namespace dsph::io {
 // Every array holds one entry per particle (x.size() of them); a frame whose arrays
 // differ in length is refused with std::invalid_argument naming the array.
 struct ParticleFrame {
-  double time = 0;               // [s]
-  std::vector<double> x, y;      // [m]
-  std::vector<int> type;         // 0 fluid, 1 ghost
-  std::vector<int> solid;        // -1 for fluid, else the index of the solid the ghost belongs to
-  std::vector<double> pressure;  // [Pa]
-  std::vector<double> density;   // [kg/m³]
-  std::vector<double> ux, uy;    // [m/s]
-  std::vector<double> vorticity; // [1/s], the SPH curl
-  std::vector<double> mass;      // [kg/m] (per unit depth in 2D)
-  std::vector<double> volume;    // [m²]
-  std::vector<int> neighbours;   // neighbour count
+  double time = 0;                // [s]
+  std::vector<double> x, y;       // [m]
+  std::vector<int> type;          // 0 fluid, 1 ghost
+  std::vector<int> solid;         // -1 for fluid, else the index of the solid the ghost belongs to
+  std::vector<double> pressure;   // [Pa]
+  std::vector<double> density;    // [kg/m³]
+  std::vector<double> ux, uy;     // [m/s]
+  std::vector<double> vorticity;  // [1/s], the SPH curl
+  std::vector<double> mass;       // [kg/m] (per unit depth in 2D)
+  std::vector<double> volume;     // [m²]
+  std::vector<int> neighbours;    // neighbour count
+  std::vector<double> kernel_sum; // sum_j W_ij V_j with i itself (1 = full support); 0 for ghosts
   // Ghosts only (zeros for fluid): the mirror node r* [m], the unit normal n at the
   // nearest surface point, and the rigid-body velocity u_B at the ghost [m/s].
   std::vector<double> mirror_x, mirror_y, normal_x, normal_y, uB_x, uB_y;
@@ -55,7 +56,7 @@ struct OutlineFrame {
 //
 // Particles: one VTK_VERTEX cell per particle; point arrays `type`, `solid`, `pressure`,
 // `density`, `velocity` (3 components, z = 0), `vorticity`, `mass`, `volume`,
-// `neighbours`, `mirror_node` (3 comp.), `normal` (3 comp.), `u_B` (3 comp.).
+// `neighbours`, `kernel_sum`, `mirror_node` (3 comp.), `normal` (3 comp.), `u_B` (3 comp.).
 // Outlines: one closed VTK_POLY_LINE cell per body; point arrays `normal` (3 comp.) and
 // `body` (the body's index), cell array `body`, field array `body_names`.
 // Both carry the time as the one-value field array `TimeValue`, which ParaView reads.

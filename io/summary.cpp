@@ -33,7 +33,13 @@ void write_summary(const std::filesystem::path& path, const RunSummary& s) {
   j["ghost_extension"] = {{"shepard_fallbacks", s.shepard_fallbacks},
                           {"mirror_nodes_without_fluid", s.mirror_nodes_without_fluid}};
   j["particles_inside_bodies"] = {{"largest_count", s.particles_inside_bodies},
-                                  {"deepest_below_surface_dx", s.max_penetration_dx}};
+                                  {"deepest_below_surface_dx", s.max_penetration_dx},
+                                  // Within 0.5 dx of the surface, and deeper.
+                                  {"grazing_largest_count", s.largest_grazing},
+                                  {"grazing_samples", s.grazing_samples},
+                                  {"entry_largest_count", s.largest_entry},
+                                  {"entry_samples", s.entry_samples},
+                                  {"entry_episodes", s.entry_episodes}};
   j["trackers"] = {{"count", s.trackers}, {"projections", s.tracker_projections}};
   if (s.restarted_from_step >= 0)
     j["restarted_from_step"] = s.restarted_from_step;

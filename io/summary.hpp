@@ -35,6 +35,10 @@ struct RunSummary {
   long long mirror_nodes_without_fluid = 0; // no fluid particle near the mirror node
   std::size_t particles_inside_bodies = 0;  // largest count seen at a ledger sample
   double max_penetration_dx = 0.0;          // deepest of them below the surface, in dx
+  // Of those: within 0.5 dx of the surface (grazing) and deeper (entry), the largest
+  // count at a sample and the samples with any; entry episodes (runs of such samples).
+  std::size_t largest_grazing = 0, largest_entry = 0;
+  long grazing_samples = 0, entry_samples = 0, entry_episodes = 0;
   std::size_t trackers = 0;
   long long tracker_projections = 0; // trackers moved out of a body or back into the tank
   long restarted_from_step = -1;     // -1: not a restart

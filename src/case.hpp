@@ -6,6 +6,7 @@
 #include "body_shape.hpp"
 #include "dimension.hpp"
 #include "domain.hpp"
+#include "shifting.hpp"
 #include "viscous_extension.hpp"
 
 #include <string>
@@ -46,6 +47,7 @@ struct Case {
     double cfl = 1.0; // acoustic Courant number on h / c0
     bool delta_renormalised = true;
     ViscousExtension viscous_extension = ViscousExtension::u0m;
+    Shifting shifting = Shifting::none;
   } scheme;
 
   struct Time {

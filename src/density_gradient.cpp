@@ -1,4 +1,5 @@
-// One pass over the neighbours for the renormalisation matrix and density gradient.
+// One pass over the neighbours for the renormalisation matrix and density gradient, and
+// for the shifting velocity when the scheme shifts.
 #include "density_gradient.hpp"
 
 #include <Eigen/LU>
@@ -29,6 +30,17 @@ void add_neighbours(const WendlandC2& kernel, const NeighbourList& nb, const dou
   }
 }
 
+// Adds the neighbours' share of sum_j [1 + R (W_ij / W(dx))^4] grad_i W_ij V_j.
+void add_shift(const WendlandC2& kernel, const ShiftingLaw& law, const NeighbourList& nb,
+               const double* V, Vec& sum) {
+  for (std::size_t k = 0; k < nb.size; ++k) {
+    const std::int32_t s = nb.slot[k];
+    const double r = std::sqrt(nb.r2[s]);
+    const double w = law.weight(kernel.value(r)) * kernel.gradient_factor(r) * V[nb.j[s]];
+    sum += w * Vec(nb.dx[s], nb.dy[s]);
+  }
+}
+
 } // namespace
 
 void compute_density_gradient(const SchemeParameters& scheme, const NeighbourGrid& grid,
@@ -40,6 +52,9 @@ void compute_density_gradient(const SchemeParameters& scheme, const NeighbourGri
   const double* V = fields.volume.data();
   double* grad_x = fields.density_gradient[0].data();
   double* grad_y = fields.density_gradient[1].data();
+  const bool shifting = scheme.shifting != Shifting::none;
+  double* shift_x = shifting ? fields.shift_velocity[0].data() : nullptr;
+  double* shift_y = shifting ? fields.shift_velocity[1].data() : nullptr;
   for_each_particle(
       grid, r, ghost_points, lists, NeighbourLists::Use::record, 0,
       [&](std::int32_t i, const NeighbourList& fluid, const NeighbourList& ghost, double*) {
@@ -51,6 +66,13 @@ void compute_density_gradient(const SchemeParameters& scheme, const NeighbourGri
         const Vec g = renormalise(moment, raw);
         grad_x[i] = g[0];
         grad_y[i] = g[1];
+        if (shifting) {
+          Vec sum = Vec::Zero();
+          add_shift(kernel, scheme.shift, fluid, V, sum);
+          add_shift(kernel, scheme.shift, ghost, ghosts.volume.data(), sum);
+          shift_x[i] = -scheme.shift.speed * sum[0];
+          shift_y[i] = -scheme.shift.speed * sum[1];
+        }
       });
 }
 

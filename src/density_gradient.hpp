@@ -13,7 +13,8 @@ namespace dsph {
 // Fills fields.density_gradient for every fluid particle; ghosts (their grid in
 // ghost_points, may be empty) enter with rho_g and V_g. Where the matrix is singular
 // (isolated particles) the plain sum is kept. With `lists`, the neighbour lists it
-// finds are kept there for compute_fluid_rhs.
+// finds are kept there for compute_fluid_rhs. With scheme.shifting, also fills
+// fields.shift_velocity (shifting.hpp) from the same neighbours.
 void compute_density_gradient(const SchemeParameters& scheme, const NeighbourGrid& grid,
                               const double* rho, FluidFields& fields,
                               const OtherPoints& ghost_points, const GhostParticles& ghosts,

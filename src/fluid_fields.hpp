@@ -1,5 +1,6 @@
 // Fields derived from the state at each Runge-Kutta stage and shared by the passes
-// over the neighbours: pressure, volume and the renormalised density gradient.
+// over the neighbours: pressure, volume, the renormalised density gradient and the
+// shifting velocity.
 #pragma once
 
 #include "dimension.hpp"
@@ -18,6 +19,8 @@ struct FluidFields {
   std::vector<double> pressure;
   std::vector<double> volume;
   PerAxis<std::vector<double>> density_gradient;
+  // du_shift of shifting.hpp, with the density gradient's pass; empty without shifting.
+  PerAxis<std::vector<double>> shift_velocity;
 
   void resize(std::size_t n);
   // p_i from the equation of state and V_i = m_i / rho_i.

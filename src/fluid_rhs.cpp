@@ -11,7 +11,7 @@ namespace dsph {
 
 namespace {
 
-enum FluidSlot { kEM, kEC, kPV, kPdelta, kFluidSlots };
+enum FluidSlot { kEM, kEC, kPV, kPdelta, kPshift, kFluidSlots };
 // Per solid: the 8 boundary powers in the order of BoundaryPowers, then Fp, Fv.
 enum SolidSlot {
   kPsV,
@@ -59,6 +59,9 @@ StagePowers compute_fluid_rhs(const SchemeParameters& scheme, const NeighbourGri
   const double delta_coefficient = scheme.delta * scheme.kernel.h() * scheme.eos.c0;
   const double renormalised = scheme.delta_renormalised ? 1.0 : 0.0;
   const Vec g = scheme.gravity;
+  const bool shifting = scheme.shifting != Shifting::none;
+  const double* shift_x = shifting ? fields.shift_velocity[0].data() : nullptr;
+  const double* shift_y = shifting ? fields.shift_velocity[1].data() : nullptr;
   const std::size_t slots = kFluidSlots + kSolidSlots * solid_count;
 
   const auto sums = for_each_particle(
@@ -67,6 +70,7 @@ StagePowers compute_fluid_rhs(const SchemeParameters& scheme, const NeighbourGri
         const Vec ui(ux[i], uy[i]);
         const double rho_i = rho[i], p_i = p[i], V_i = V[i];
         const Vec grad_i = renormalised * Vec(grad_x[i], grad_y[i]);
+        const Vec shift = shifting ? Vec(shift_x[i], shift_y[i]) : Vec::Zero();
         ParticleSums sum;
         for (std::size_t k = 0; k < fluid.size; ++k) {
           const std::int32_t s = fluid.slot[k];
@@ -126,12 +130,20 @@ StagePowers compute_fluid_rhs(const SchemeParameters& scheme, const NeighbourGri
         }
         const double drho = -rho_i * sum.divergence + delta_coefficient * sum.diffusion; // eq. (1)
         const Vec du = (-sum.pressure_force + mu * sum.viscous_force) / rho_i + g;       // eq. (1)
-        for (int a = 0; a < dim; ++a) {
-          dydt.r[a][i] = ui[a];
-          dydt.u[a][i] = du[a];
-        }
-        dydt.rho[i] = drho;
         const double m = mass[i];
+        if (shifting) {
+          // Carried by u + du_shift, its fields unchanged (shifting.hpp): only E_P sees it.
+          for (int a = 0; a < dim; ++a)
+            dydt.r[a][i] = ui[a] + shift[a];
+          power[kPshift] -= m * g.dot(shift);
+          power[kEM] -= m * g.dot(shift);
+        } else {
+          for (int a = 0; a < dim; ++a)
+            dydt.r[a][i] = ui[a];
+        }
+        for (int a = 0; a < dim; ++a)
+          dydt.u[a][i] = du[a];
+        dydt.rho[i] = drho;
         power[kEM] += m * ui.dot(du - g); // d(E_K + E_P)/dt, eq. (14)-(15)
         power[kEC] += m * p_i / (rho_i * rho_i) * drho;
         power[kPV] += -0.5 * mu * V_i * sum.dissipation;                         // eq. (16)
@@ -143,6 +155,7 @@ StagePowers compute_fluid_rhs(const SchemeParameters& scheme, const NeighbourGri
   powers.dEC_dt = sums[kEC];
   powers.P_V = sums[kPV];
   powers.P_delta = sums[kPdelta];
+  powers.P_shift = sums[kPshift];
   powers.solid.resize(solid_count);
   powers.force.resize(solid_count);
   for (std::size_t s = 0; s < solid_count; ++s) {
@@ -158,6 +171,7 @@ StagePowers compute_fluid_rhs(const SchemeParameters& scheme, const NeighbourGri
   dydt[Integral::W_bf] = powers.boundary.Pbf(); // eq. (20)
   dydt[Integral::W_s] = powers.boundary.Ps();   // eq. (20)
   dydt[Integral::dW] = powers.boundary.dP();    // eq. (21)
+  dydt[Integral::W_shift] = powers.P_shift;
   return powers;
 }
 

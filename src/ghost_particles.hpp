@@ -17,10 +17,15 @@ struct GhostParticles {
   std::vector<std::int32_t> solid;
   PerAxis<std::vector<double>> body_position, body_normal, body_mirror, body_surface;
   std::vector<double> mirror_distance; // (r* - r_g) . n = twice the depth below the surface
-  double mass = 0.0;                   // rho0 dx^2, as a fluid particle of the lattice
+  // The solids' own sight rule (Solid::sight_normal, sight_plane), NaN planes where a
+  // solid gives none and sight_planes() puts the default.
+  PerAxis<std::vector<double>> body_sight;
+  std::vector<double> given_plane;
+  double mass = 0.0; // rho0 dx^2, as a fluid particle of the lattice
 
   // At the current stage, in the world (positions wrapped into periodic axes).
   PerAxis<std::vector<double>> position, mirror, normal;
+  PerAxis<std::vector<double>> sight;       // the sight normal in the world (OtherPoints::normal)
   PerAxis<std::vector<double>> u_B;         // rigid-body velocity at the ghost, u_Bj
   std::vector<double> surface_acceleration; // a_B . n at the surface point (eq. 3)
   // Extended fields (section II-A): p_g (eq. 4), rho_g from the state equation,
@@ -30,7 +35,10 @@ struct GhostParticles {
 
   std::size_t size() const { return solid.size(); }
   void layout(const std::vector<Solid>& solids, double ghost_mass);
-  // The side of each ghost from which the fluid sees it (OtherPoints::plane): fluid
+  // The side of each ghost from which the fluid sees it (OtherPoints::plane, with the
+  // sight normals as OtherPoints::normal): the solid's own rule where it gives one
+  // (geometry/ splits ghosts at corners and thin tips into one per face, each seen
+  // from its face's side), else by default fluid
   // particle i sees ghost g when (r_i - r_g) . n_g > d_g - h, d_g the ghost's depth,
   // i.e. when r_i lies less than h behind the tangent at g's surface point. In a body
   // thinner than two kernel supports (the inclined ellipse at D/dx = 16 is 6.4 dx

@@ -36,11 +36,11 @@ void append_boundary(std::vector<double>& v, const BoundaryPowers& b) {
 } // namespace
 
 std::vector<std::string> ledger_columns(const std::vector<std::string>& solids) {
-  std::vector<std::string> c = {"t",      "E_K",    "E_P", "E_M",    "E_C",
-                                "dEM_dt", "dEC_dt", "P_V", "P_delta"};
+  std::vector<std::string> c = {"t",      "E_K",    "E_P", "E_M",     "E_C",
+                                "dEM_dt", "dEC_dt", "P_V", "P_delta", "P_shift"};
   c.insert(c.end(), std::begin(boundary_names), std::end(boundary_names));
-  c.insert(c.end(),
-           {"Q_V", "Q_delta", "W_bf", "W_s", "dW", "identity_residual", "balance_residual"});
+  c.insert(c.end(), {"Q_V", "Q_delta", "W_bf", "W_s", "dW", "W_shift", "identity_residual",
+                     "balance_residual"});
   for (const std::string& s : solids)
     for (const char* name : boundary_names)
       c.push_back(s + ":" + name);
@@ -50,11 +50,11 @@ std::vector<std::string> ledger_columns(const std::vector<std::string>& solids) 
 std::vector<double> ledger_values(const LedgerRow& row) {
   const Energies& e = row.energies;
   const StagePowers& p = row.powers;
-  std::vector<double> v = {row.t,    e.E_K,    e.E_P, e.E_M(),  e.E_C,
-                           p.dEM_dt, p.dEC_dt, p.P_V, p.P_delta};
+  std::vector<double> v = {row.t,    e.E_K,    e.E_P, e.E_M(),   e.E_C,
+                           p.dEM_dt, p.dEC_dt, p.P_V, p.P_delta, p.P_shift};
   append_boundary(v, p.boundary);
-  v.insert(v.end(), {row.Q_V, row.Q_delta, row.W_bf, row.W_s, row.dW, row.identity_residual,
-                     row.balance_residual});
+  v.insert(v.end(), {row.Q_V, row.Q_delta, row.W_bf, row.W_s, row.dW, row.W_shift,
+                     row.identity_residual, row.balance_residual});
   for (const BoundaryPowers& b : p.solid)
     append_boundary(v, b);
   return v;

@@ -20,6 +20,13 @@
 //  solid), to round-off, since every term comes from the same pair sums.
 //  Integrating with the RK4 weights, Q_V = -int P_V, Q_delta = -int P_delta, and
 //  E_M + E_C + Q_V + Q_delta - (E_M0 + E_C0) is the RK4 error, O(dt^4) (eq. 21).
+//
+// With particle shifting (shifting.hpp) the particle moves with u_i + s_i and keeps its
+// fields, so E_K and E_C do not see it and dE_P/dt = -sum m_i g . (u_i + s_i) gains
+//      P_shift = -sum m_i g . s_i,
+// the work of gravity along the shifts, of either sign. The identity becomes
+// dE_M/dt + dE_C/dt - P_V - P_delta - P_shift = Ps, and with W_shift = int P_shift the
+// balance of eq. (21) gains -W_shift (LedgerRow).
 #pragma once
 
 #include "equation_of_state.hpp"
@@ -53,8 +60,10 @@ struct LedgerRow {
   double W_bf = 0.0;
   double W_s = 0.0;
   double dW = 0.0;
+  double W_shift = 0.0;
   double identity_residual = 0.0;
-  // E_M + E_C + Q_V - W_bf + (Q_delta - dW) - (E_M0 + E_C0), eq. (21)
+  // E_M + E_C + Q_V - W_bf + (Q_delta - dW) - W_shift - (E_M0 + E_C0), eq. (21) with the
+  // work of shifting
   double balance_residual = 0.0;
 };
 

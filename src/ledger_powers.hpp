@@ -39,21 +39,25 @@ struct SolidForce {
 
 // Balance of the fluid particle system, eq. (16), with P_delta taken as the whole
 // delta-term's part of dE_C/dt (see ledger.hpp for the derivation and its sign):
-//   dE_M/dt + dE_C/dt - P_V - P_delta = Ps_V + Ps_P + Ps_C.
+//   dE_M/dt + dE_C/dt - P_V - P_delta - P_shift = Ps_V + Ps_P + Ps_C.
 struct StagePowers {
   double dEM_dt = 0.0;
   double dEC_dt = 0.0;
   double P_V = 0.0;
   double P_delta = 0.0;
+  double P_shift = 0.0;              // what shifting puts into E_M + E_C (ledger.hpp); 0 without it
   BoundaryPowers boundary;           // all solids together
   std::vector<BoundaryPowers> solid; // per solid, bodies then walls
   std::vector<SolidForce> force;     // per solid
 
-  double identity_residual() const { return dEM_dt + dEC_dt - P_V - P_delta - boundary.Ps(); }
+  double identity_residual() const {
+    return dEM_dt + dEC_dt - P_V - P_delta - P_shift - boundary.Ps();
+  }
   // The size of the terms that the identity balances, for relative residuals.
   double scale() const {
     return std::max({std::abs(dEM_dt), std::abs(dEC_dt), std::abs(P_V), std::abs(P_delta),
-                     std::abs(boundary.Ps_V), std::abs(boundary.Ps_P), std::abs(boundary.Ps_C)});
+                     std::abs(P_shift), std::abs(boundary.Ps_V), std::abs(boundary.Ps_P),
+                     std::abs(boundary.Ps_C)});
   }
 };
 

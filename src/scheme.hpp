@@ -4,6 +4,7 @@
 #include "dimension.hpp"
 #include "equation_of_state.hpp"
 #include "kernel.hpp"
+#include "shifting.hpp"
 
 namespace dsph {
 
@@ -16,6 +17,9 @@ struct SchemeParameters {
   // psi_ji of eq. (2) with the renormalised density gradients (true), or the plain
   // psi_ji = rho_j - rho_i (false), for which P_delta <= 0 holds exactly.
   bool delta_renormalised = true;
+  // Particle shifting (shifting.hpp): none is the paper's scheme.
+  Shifting shifting = Shifting::none;
+  ShiftingLaw shift;
 
   // K = 2 (n + 2) of eq. (2).
   static constexpr double viscous_K = 2.0 * (dim + 2);

@@ -20,6 +20,9 @@ SchemeParameters make_scheme(const Case& c) {
   s.delta = c.scheme.delta;
   s.gravity = c.fluid.gravity;
   s.delta_renormalised = c.scheme.delta_renormalised;
+  s.shifting = c.scheme.shifting;
+  if (s.shifting != Shifting::none)
+    s.shift = ShiftingLaw(s.kernel, c.resolution.dx, c.reference.U);
   return s;
 }
 
@@ -56,7 +59,11 @@ Simulation::Simulation(const Case& c, FluidParticles particles, std::vector<Soli
   for (int a = 0; a < dim; ++a)
     std::copy(seeds.r[a].begin(), seeds.r[a].end(), y.tracker[a]);
   mass_ = std::move(particles.mass);
+  residual_floor_ = 1e-3 * c.fluid.rho0 * std::pow(c.reference.U, 3) * c.reference.L;
   fields_.resize(n);
+  if (scheme_.shifting != Shifting::none)
+    for (auto& v : fields_.shift_velocity)
+      v.resize(n);
   initial_ = compute_energies(state(), mass_.data(), n, scheme_.eos, scheme_.gravity);
 }
 
@@ -78,7 +85,7 @@ void Simulation::evaluate(double t, const std::vector<double>& y_flat,
       states_[s] = rigid_state(solids_[s].motion, t);
     ghosts_.place(solids_, states_, case_.domain);
     ghost_points.r = {ghosts_.position[0].data(), ghosts_.position[1].data()};
-    ghost_points.normal = {ghosts_.normal[0].data(), ghosts_.normal[1].data()};
+    ghost_points.normal = {ghosts_.sight[0].data(), ghosts_.sight[1].data()};
     ghost_points.plane = ghost_sight_planes_.data();
     ghost_grid_.build(ghost_points.r, ghosts_.size());
     ghost_points.grid = &ghost_grid_;
@@ -103,7 +110,10 @@ void Simulation::evaluate(double t, const std::vector<double>& y_flat,
   last_powers_ = std::move(powers);
   const StagePowers& p = last_powers_;
   ++stages_evaluated_;
-  const double scale = p.scale();
+  // A start from rest has every term near zero at first (4e-11 W/m at the cylinder's
+  // first step), where round-off of sums of far larger pair terms would read as a large
+  // relative residual: the scale is at least a thousandth of rho0 U^3 L.
+  const double scale = std::max(p.scale(), residual_floor_);
   if (scale > 0.0) {
     max_identity_residual_ =
         std::max(max_identity_residual_, std::abs(p.identity_residual()) / scale);
@@ -129,10 +139,11 @@ LedgerRow Simulation::make_row(double t, const std::vector<double>& y_flat,
   row.W_bf = y[Integral::W_bf];
   row.W_s = y[Integral::W_s];
   row.dW = y[Integral::dW];
+  row.W_shift = y[Integral::W_shift];
   row.identity_residual = p.identity_residual();
-  // eq. (21): E_M + E_C + Q_V - W_bf + (Q_delta - dW) = E_M0 + E_C0.
+  // eq. (21): E_M + E_C + Q_V - W_bf + (Q_delta - dW) - W_shift = E_M0 + E_C0.
   row.balance_residual = row.energies.E_M() + row.energies.E_C + row.Q_V - row.W_bf +
-                         (row.Q_delta - row.dW) - (initial_.E_M() + initial_.E_C);
+                         (row.Q_delta - row.dW) - row.W_shift - (initial_.E_M() + initial_.E_C);
   return row;
 }
 
@@ -209,7 +220,7 @@ std::vector<RigidState> Simulation::solid_states() const {
   return states;
 }
 
-Simulation::Penetration Simulation::particles_inside_bodies() const {
+Simulation::Penetration Simulation::particles_inside_bodies(double grazing_depth) const {
   const StateView<const double> y = state();
   const std::vector<RigidState> states = solid_states();
   Penetration inside;
@@ -221,7 +232,13 @@ Simulation::Penetration Simulation::particles_inside_bodies() const {
     for (std::size_t i = 0; i < layout_.fluid(); ++i)
       if (const std::optional<Vec> x = interior.contains(Vec(y.r[0][i], y.r[1][i]))) {
         ++inside.count;
-        inside.max_depth = std::max(inside.max_depth, distance_to_outline(solid, states[s], *x));
+        const double depth = distance_to_outline(solid, states[s], *x);
+        ++(depth > grazing_depth ? inside.entered : inside.grazing);
+        if (depth > inside.max_depth) {
+          inside.max_depth = depth;
+          inside.deepest = *x;
+          inside.solid = s;
+        }
       }
   }
   return inside;

@@ -90,13 +90,17 @@ public:
   // Interpolations at mirror nodes that fell back to Shepard, or found no fluid, over
   // every stage so far.
   const ExtensionCounts& extension_counts() const { return extension_counts_; }
-  // Fluid particles now inside a body outline (counted, not removed), and the
-  // deepest of them below the surface [m].
+  // Fluid particles now inside a body outline (counted, not removed): those within
+  // `grazing_depth` of the surface apart from those deeper (an entry), and the deepest
+  // of them below the surface [m], where it is and in which solid.
   struct Penetration {
     std::size_t count = 0;
+    std::size_t grazing = 0, entered = 0; // count = grazing + entered
     double max_depth = 0.0;
+    Vec deepest = Vec::Zero();
+    std::size_t solid = 0;
   };
-  Penetration particles_inside_bodies() const;
+  Penetration particles_inside_bodies(double grazing_depth) const;
 
   // Passive trackers (positions in state().tracker, unwrapped): their bands, and how
   // many times one was moved out of a body or back into the tank.
@@ -126,9 +130,10 @@ public:
   // Number of (i, j) fluid pairs within the kernel support at the current state.
   std::size_t pair_count();
 
-  // Largest |identity residual| / scale over every stage evaluated so far.
+  // Largest |identity residual| / scale over every stage evaluated so far; the scale is
+  // the stage's largest term (StagePowers::scale), or 1e-3 rho0 U^3 L if that is larger.
   double max_relative_identity_residual() const { return max_identity_residual_; }
-  // Largest |Ps - Pbf - dP| / scale over every stage (eq. 17).
+  // Largest |Ps - Pbf - dP| / scale over every stage (eq. 17), with the same scale.
   double max_relative_eq17_residual() const { return max_eq17_residual_; }
   // Powers of the last evaluated stage, for tests that check every stage.
   const StagePowers& last_stage_powers() const { return last_powers_; }
@@ -175,6 +180,7 @@ private:
   std::function<void(double, const StagePowers&)> stage_observer_;
   double max_identity_residual_ = 0.0;
   double max_eq17_residual_ = 0.0;
+  double residual_floor_ = 0.0; // 1e-3 rho0 U^3 L [W/m]
   long stages_evaluated_ = 0;
   PhaseTimes phases_;
 

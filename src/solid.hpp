@@ -22,6 +22,11 @@ struct Solid {
   // Fixed ghosts in the body frame (world at t = 0 minus reference_point):
   // position r_g, nearest surface point r_s, unit normal n into the fluid, mirror r*.
   std::vector<Vec> ghost_position, surface_point, normal, mirror_node;
+  // The side from which the fluid sees each ghost: fluid particle i sees ghost g when
+  // (r_i - r_g) . sight_normal[g] > sight_plane[g] (body frame, so the test moves with
+  // the body). Empty: the default of GhostParticles::sight_planes for every ghost.
+  std::vector<Vec> sight_normal;
+  std::vector<double> sight_plane;
   bool is_walls() const { return outline.empty(); }
 };
 

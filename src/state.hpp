@@ -12,7 +12,7 @@
 namespace dsph {
 
 // Time integrals carried in the state; their derivatives come from the stage powers.
-enum class Integral : int { Q_V, Q_delta, W_bf, W_s, dW, count };
+enum class Integral : int { Q_V, Q_delta, W_bf, W_s, dW, W_shift, count };
 inline constexpr int integral_count = static_cast<int>(Integral::count);
 
 class StateLayout {

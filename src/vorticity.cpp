@@ -12,6 +12,7 @@ void compute_output_fields(const WendlandC2& kernel, const NeighbourGrid& grid,
   const std::size_t n = fields.pressure.size();
   out.vorticity.assign(n, 0.0);
   out.neighbours.assign(n, 0);
+  out.kernel_sum.assign(n, 0.0);
   const PerAxis<const double*> r{fields.position[0].data(), fields.position[1].data()};
   const double* V = fields.volume.data();
   auto curl = [&](const NeighbourList& nb, const double* ux, const double* uy, const double* Vj,
@@ -33,6 +34,16 @@ void compute_output_fields(const WendlandC2& kernel, const NeighbourGrid& grid,
             curl(fluid, y.u[0], y.u[1], V, uxi, uyi) +
             curl(ghost, ghosts.u_V[0].data(), ghosts.u_V[1].data(), ghosts.volume.data(), uxi, uyi);
         out.neighbours[i] = static_cast<int>(fluid.size + ghost.size);
+        auto volume_sum = [&](const NeighbourList& nb, const double* Vj) {
+          double sum = 0.0;
+          for (std::size_t k = 0; k < nb.size; ++k) {
+            const std::int32_t s = nb.slot[k];
+            sum += kernel.value(std::sqrt(nb.r2[s])) * Vj[nb.j[s]];
+          }
+          return sum;
+        };
+        out.kernel_sum[i] = kernel.value(0.0) * V[i] + volume_sum(fluid, V) +
+                            volume_sum(ghost, ghosts.volume.data());
       });
 }
 

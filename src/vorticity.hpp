@@ -1,5 +1,6 @@
 // Output fields that the step itself does not need: the SPH vorticity (curl of the
-// velocity, ghosts entering with u_g^V) and the neighbour count of each fluid particle.
+// velocity, ghosts entering with u_g^V), the neighbour count of each fluid particle and
+// its kernel sum.
 #pragma once
 
 #include "fluid_fields.hpp"
@@ -14,6 +15,9 @@ namespace dsph {
 struct OutputFields {
   std::vector<double> vorticity; // [1/s]
   std::vector<int> neighbours;   // fluid and ghost neighbours within the support
+  // sum_j W_ij V_j over fluid and the ghosts i sees, i itself included: 1 where the
+  // kernel support is full, below 1 where a hole or a hidden ghost leaves it short.
+  std::vector<double> kernel_sum;
 };
 
 // omega_i = sum_j V_j [(v_j - v_i) dW/dx - (u_j - u_i) dW/dy] with grad_i W_ij.

@@ -30,12 +30,11 @@ Case::Body circle(const std::string& name, const Vec& centre, double radius) {
 // Neumann term of eq. (3)-(4) (p_g = p*) the figures below come out the same to six
 // digits, so this checks the force sum of eq. (12) and the scene, and the hydrostatic
 // tank test guards the Neumann term (5.3 % off without it). Measured, once the start's transient
-// has settled (mean over t in [1, 2]): +11.4 % at dx = 1/20 (R = 4 dx), +6.6 % at 1/40, +4.3 % at
-// 1/80 (outside CI), so the force converges, at order 0.6-0.8, but is not yet within 1 % at these
-// resolutions. At t = 0 the landed scene gives 0.85, 0.92, 0.76, 0.75 of rho0 g A at dx = 1/20 ...
-// 1/160: the dx/2 gap that the lattice keeps free round the body does not shrink against h, so that
-// figure does not converge at all (issue 15). The limits are the measured errors plus 1 % of rho0 g
-// A.
+// has settled (mean over t in [1, 2]), with the lattice cut at the surface: +3.87 % at dx = 1/20
+// (R = 4 dx), +3.95 % at 1/40. The scene with a dx/2 gap round the body gave +11.4 %, +6.6 % and
+// +4.3 % at 1/80: its convergence was the gap closing. The 4 % left does not fall with dx, so
+// the force is not yet within 1 % (issue 15). The limits are the measured errors plus 0.5 % of
+// rho0 g A; the gap's scene fails both.
 TEST_CASE("Buoyancy: a body at rest in the hydrostatic tank is pushed up by rho0 g A") {
   const double g = 1.0, R = 0.2;
   const double buoyancy = 1.0 * g * M_PI * R * R;
@@ -66,9 +65,8 @@ TEST_CASE("Buoyancy: a body at rest in the hydrostatic tank is pushed up by rho0
   const double fine = settled_lift(1.0 / 40) / buoyancy - 1.0;
   WARN("buoyancy of a disc R = 0.2, mean over t in [1, 2]: "
        << 100 * coarse << " % off rho0 g A at dx = 1/20, " << 100 * fine << " % at 1/40");
-  CHECK(std::abs(coarse) < 0.124);
-  CHECK(std::abs(fine) < 0.076);
-  CHECK(std::abs(fine) < 0.7 * std::abs(coarse));
+  CHECK(std::abs(coarse) < 0.044);
+  CHECK(std::abs(fine) < 0.045);
 }
 
 // A circle accelerated from rest in fluid at rest: potential flow gives the pressure

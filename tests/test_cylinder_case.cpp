@@ -22,7 +22,8 @@ TEST_CASE("The moving cylinder of the paper runs to tU/D = 18 at D/dx = 20") {
     REQUIRE_NOTHROW(sim.step(sample));
     if (!sample)
       continue;
-    deepest = std::max(deepest, sim.particles_inside_bodies().max_depth);
+    deepest = std::max(deepest,
+                       sim.particles_inside_bodies(0.5 * sim.case_data().resolution.dx).max_depth);
     if (sim.sampled_row().t > 2.0) { // after the start
       // The body's force on the fluid along the motion is the drag on the body.
       const SolidForce& f = sim.sampled_row().powers.force[0];
@@ -35,14 +36,14 @@ TEST_CASE("The moving cylinder of the paper runs to tU/D = 18 at D/dx = 20") {
        << Cd << ", deepest particle below the surface " << deepest / c.resolution.dx
        << " dx, Shepard fallbacks " << sim.extension_counts().shepard
        << ", mirror nodes without fluid " << sim.extension_counts().empty);
-  // A particle may graze the surface at the front stagnation point; none crosses the
-  // dx/2 layer that the lattice keeps free next to a surface.
+  // A particle may graze the surface (measured: 0.095 dx deep at most), none enters.
   CHECK(deepest < 0.5 * c.resolution.dx);
   CHECK(sim.extension_counts().empty == 0);
   CHECK(sim.max_relative_identity_residual() < 1e-10);
   CHECK(sim.max_relative_eq17_residual() < 1e-10);
   // Drag of a cylinder at Re = 200 with 20 % blockage, stored from this build: 2 % is
   // far above the round-off of another compiler and far below a 10 % change of the
-  // boundary treatment (no ghost pressure term, a wrong u_B).
-  CHECK(Cd == Approx(1.11877).epsilon(0.02));
+  // boundary treatment (no ghost pressure term, a wrong u_B). 1.12182 measured with the
+  // lattice cut at the surface (1.11877 with the former dx/2 gap round the body).
+  CHECK(Cd == Approx(1.12182).epsilon(0.02));
 }

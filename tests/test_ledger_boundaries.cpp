@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <string>
 
 using namespace dsph;
 using namespace dsph::boundary_test;
@@ -15,7 +16,9 @@ using namespace dsph::boundary_test;
 TEST_CASE("Ledger identities hold to 1e-10 at every stage for each viscous extension") {
   for (const ViscousExtensionName& e : viscous_extensions()) {
     INFO("viscous extension " << e.name);
-    Simulation sim = make_simulation(moving_body_case(e.value));
+    Case c = moving_body_case(e.value);
+    c.scheme.shifting = Shifting::none;
+    Simulation sim = make_simulation(c);
     long stages = 0, positive_delta = 0, dPV_positive = 0;
     double worst_split = 0.0, largest_delta = 0.0;
     double Q_V = 0.0;
@@ -51,37 +54,86 @@ TEST_CASE("Ledger identities hold to 1e-10 at every stage for each viscous exten
   }
 }
 
+TEST_CASE("With delta_plus shifting the identity holds to 1e-10 at every stage, P_shift in it") {
+  // The moving, turning ellipse under gravity (P_shift = -sum m g . du_shift), with
+  // fluid-ghost pairs on every side of the body.
+  Case c = moving_body_case(ViscousExtension::u0m);
+  c.scheme.shifting = Shifting::delta_plus;
+  Simulation sim = make_simulation(c);
+  double largest_shift = 0.0, largest_scale = 0.0;
+  sim.set_stage_observer([&](double, const StagePowers& p) {
+    largest_shift = std::max(largest_shift, std::abs(p.P_shift));
+    largest_scale = std::max(largest_scale, p.scale());
+  });
+  for (int s = 0; s < 12; ++s)
+    sim.step(true);
+  CHECK(sim.max_relative_identity_residual() < 1e-10);
+  CHECK(sim.max_relative_eq17_residual() < 1e-10);
+  // Without P_shift in the identity its residual would be this large.
+  WARN("largest |P_shift| " << largest_shift << " against a largest term " << largest_scale);
+  CHECK(largest_shift > 1e-6 * largest_scale);
+  CHECK(sim.sampled_row().W_shift != 0.0);
+}
+
+namespace {
+
+// The moving cylinder over its start, with or without shifting, at a given cfl.
+Case balance_case(Shifting shifting, double cfl) {
+  Case c;
+  c.domain = Domain{{0.0, 0.0}, {5.0, 2.5}, {false, false}};
+  c.resolution.dx = 0.1;
+  c.fluid.nu = 0.005;
+  c.fluid.c0 = 10.0;
+  c.fluid.p_background = 2.0;
+  c.scheme.cfl = cfl;
+  c.scheme.shifting = shifting;
+  c.time.end = 0.5;
+  Case::Body b;
+  b.shape.name = "cylinder";
+  b.shape.shape = "circle";
+  b.shape.center = Vec(1.5, 1.25);
+  b.shape.radius = 0.5;
+  b.motion.law = MotionLawKind::ramp;
+  b.motion.velocity = Vec(1.0, 0.0);
+  b.motion.t_ramp = 0.5;
+  c.bodies = {b};
+  return c;
+}
+
+double relative_balance_residual(const Case& c) {
+  Simulation sim = make_simulation(c);
+  while (sim.step_index() < sim.time_step().steps)
+    sim.step();
+  const LedgerRow row = sim.current_row();
+  const double largest =
+      std::max({std::abs(row.energies.E_M()), std::abs(row.energies.E_C), std::abs(row.Q_V),
+                std::abs(row.W_bf), std::abs(row.W_s), std::abs(row.W_shift)});
+  return std::abs(row.balance_residual) / largest;
+}
+
+} // namespace
+
+TEST_CASE("Balance residual with delta_plus shifting falls like dt^4") {
+  // The moving cylinder, its particles carried by u + du_shift: 1.4e-6 at cfl 1, 1.5e-8
+  // at 0.5 (measured; 1.6e-6 and 7e-9 without shifting). Not dt^4, measured: a square
+  // (ratio 3.8 to 4.7 with or without shifting), and this cylinder under gravity from a
+  // hydrostatic start with shifting (2.1e-8, 6.1e-9: ratio 3.4; 42 without shifting). In
+  // both, particles cross the plane behind which a ghost is hidden from them (a split
+  // ghost's dividing line, a tank corner's sight plane), and the right-hand side jumps
+  // there: RK4 is then second order. P_shift itself is checked by the identity above.
+  const double coarse = relative_balance_residual(balance_case(Shifting::delta_plus, 1.0));
+  const double fine = relative_balance_residual(balance_case(Shifting::delta_plus, 0.5));
+  WARN("relative balance residual " << coarse << " at cfl 1, " << fine << " at cfl 0.5: ratio "
+                                    << coarse / fine);
+  CHECK(coarse / fine >= 8.0);
+}
+
 TEST_CASE("Balance residual of the moving cylinder falls like dt^4 when the cfl halves") {
-  double residual[2];
-  for (int k = 0; k < 2; ++k) {
-    Case c;
-    c.domain = Domain{{0.0, 0.0}, {5.0, 2.5}, {false, false}};
-    c.resolution.dx = 0.1;
-    c.fluid.nu = 0.005;
-    c.fluid.c0 = 10.0;
-    c.fluid.p_background = 2.0;
-    c.scheme.cfl = k == 0 ? 1.0 : 0.5;
-    c.time.end = 0.5;
-    Case::Body b;
-    b.shape.name = "cylinder";
-    b.shape.shape = "circle";
-    b.shape.center = Vec(1.5, 1.25);
-    b.shape.radius = 0.5;
-    b.motion.law = MotionLawKind::ramp;
-    b.motion.velocity = Vec(1.0, 0.0);
-    b.motion.t_ramp = 0.5;
-    c.bodies = {b};
-    Simulation sim = make_simulation(c);
-    while (sim.step_index() < sim.time_step().steps)
-      sim.step();
-    const LedgerRow row = sim.current_row();
-    const double largest = std::max({std::abs(row.energies.E_M()), std::abs(row.energies.E_C),
-                                     std::abs(row.Q_V), std::abs(row.W_bf), std::abs(row.W_s)});
-    residual[k] = std::abs(row.balance_residual) / largest;
-  }
-  WARN("relative balance residual " << residual[0] << " at cfl 1, " << residual[1]
-                                    << " at cfl 0.5: ratio " << residual[0] / residual[1]);
-  CHECK(residual[0] / residual[1] >= 8.0);
+  const double coarse = relative_balance_residual(balance_case(Shifting::none, 1.0));
+  const double fine = relative_balance_residual(balance_case(Shifting::none, 0.5));
+  WARN("relative balance residual " << coarse << " at cfl 1, " << fine << " at cfl 0.5: ratio "
+                                    << coarse / fine);
+  CHECK(coarse / fine >= 8.0);
 }
 
 TEST_CASE("Inviscid periodic box with delta = 0: E_M + E_C constant up to O(dt^4)") {

@@ -30,15 +30,15 @@ TEST_CASE("Regression: the cylinder at D/dx = 10 to tU/D = 3 gives the stored le
                              << row.Q_V << " W_bf " << row.W_bf << " W_s " << row.W_s << " dW "
                              << row.dW << " Ps_P " << b.Ps_P << " Pbf_V " << b.Pbf_V << " Fx_p "
                              << row.powers.force[0].pressure[0]);
-  CHECK(row.energies.E_K == Approx(0.61572116000526367).epsilon(tolerance));
-  CHECK(row.energies.E_C == Approx(-0.11010906276416565).epsilon(tolerance));
-  CHECK(row.Q_V == Approx(0.26859572304061691).epsilon(tolerance));
-  CHECK(row.W_bf == Approx(1.3431284307866704).epsilon(tolerance));
-  CHECK(row.W_s == Approx(1.0810517508900621).epsilon(tolerance));
-  CHECK(row.dW == Approx(-0.26207667989660854).epsilon(tolerance));
-  CHECK(b.Ps_P == Approx(0.061673431306440776).epsilon(tolerance));
-  CHECK(b.Pbf_V == Approx(0.10859124380934437).epsilon(tolerance));
-  CHECK(row.powers.force[0].pressure[0] == Approx(0.25521015853790457).epsilon(tolerance));
+  CHECK(row.energies.E_K == Approx(0.64084436957765856).epsilon(tolerance));
+  CHECK(row.energies.E_C == Approx(-0.09310688679288405).epsilon(tolerance));
+  CHECK(row.Q_V == Approx(0.26511279642750951).epsilon(tolerance));
+  CHECK(row.W_bf == Approx(1.3780839808375984).epsilon(tolerance));
+  CHECK(row.W_s == Approx(1.0451038752583006).epsilon(tolerance));
+  CHECK(row.dW == Approx(-0.3329801055792993).epsilon(tolerance));
+  CHECK(b.Ps_P == Approx(-0.00090579438789094215).epsilon(tolerance));
+  CHECK(b.Pbf_V == Approx(0.1140814281365721).epsilon(tolerance));
+  CHECK(row.powers.force[0].pressure[0] == Approx(0.19906323029996945).epsilon(tolerance));
   CHECK(sim.max_relative_identity_residual() < 1e-10);
   CHECK(sim.max_relative_eq17_residual() < 1e-10);
 }
@@ -100,8 +100,11 @@ TEST_CASE("The ellipse at D/dx = 16 to tU/D = 25: no work after the stop, Ps_V d
   CHECK(largest_Pbf_V_after_stop == 0.0);
   // The cruising drag and lift of the inclined ellipse, stored from this build: 3 % is
   // far above the round-off of another compiler and below a 10 % change of the boundary.
-  CHECK(Cd_cruise == Approx(0.669431).epsilon(0.03));
-  CHECK(Cl_cruise == Approx(0.413163).epsilon(0.03));
+  // With the lattice cut at the surface and the ghosts split at the tips (whose radius
+  // is 1.3 dx here) they moved from 0.669 and 0.413 (dx/2 gap, no split): the tips are
+  // under-resolved and fluid still gets into them, so these forces are not converged.
+  CHECK(Cd_cruise == Approx(0.587178).epsilon(0.03));
+  CHECK(Cl_cruise == Approx(0.468972).epsilon(0.03));
   // Measured: 0.082 over [19, 20], 0.0062 over [24, 25] (13 times less); 0.016 cruising.
   CHECK(Ps_V_late < 0.2 * Ps_V_early);
   CHECK(sim.max_relative_identity_residual() < 1e-10);

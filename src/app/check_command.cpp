@@ -44,6 +44,12 @@ int check_command(const Options& options) {
               c.reference.L / c.resolution.dx);
   std::printf("  dt = %.6g s (%s limit; acoustic %.4g, viscous %.4g, body force %.4g)\n", ts.dt,
               ts.limited_by.c_str(), ts.acoustic, ts.viscous, ts.body_force);
+  std::string extension = "?";
+  for (const ViscousExtensionName& e : viscous_extensions())
+    if (e.value == c.scheme.viscous_extension)
+      extension = e.name;
+  std::printf("  scheme: shifting = %s, viscous_extension = %s, delta = %.4g\n",
+              shifting_name(c.scheme.shifting), extension.c_str(), c.scheme.delta);
   if (c.trackers.enabled())
     std::printf("  trackers: %zu (spacing %.4g m, %d bands)\n",
                 seed_trackers(c, geometry::make_solids(c, scene)).size(), c.trackers.spacing,

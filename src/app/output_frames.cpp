@@ -11,8 +11,8 @@ io::ParticleFrame particle_frame(Simulation& sim) {
   io::ParticleFrame frame;
   frame.time = sim.time();
   auto add = [&frame](double x, double yy, int type, int solid, double p, double rho, double ux,
-                      double uy, double w, double m, double V, int nb, double mx, double my,
-                      double nx, double ny, double bx, double by) {
+                      double uy, double w, double m, double V, int nb, double ks, double mx,
+                      double my, double nx, double ny, double bx, double by) {
     frame.x.push_back(x);
     frame.y.push_back(yy);
     frame.type.push_back(type);
@@ -25,6 +25,7 @@ io::ParticleFrame particle_frame(Simulation& sim) {
     frame.mass.push_back(m);
     frame.volume.push_back(V);
     frame.neighbours.push_back(nb);
+    frame.kernel_sum.push_back(ks);
     frame.mirror_x.push_back(mx);
     frame.mirror_y.push_back(my);
     frame.normal_x.push_back(nx);
@@ -34,12 +35,13 @@ io::ParticleFrame particle_frame(Simulation& sim) {
   };
   for (std::size_t i = 0; i < sim.fluid_count(); ++i)
     add(f.position[0][i], f.position[1][i], 0, -1, f.pressure[i], y.rho[i], y.u[0][i], y.u[1][i],
-        out.vorticity[i], sim.mass()[i], f.volume[i], out.neighbours[i], 0, 0, 0, 0, 0, 0);
+        out.vorticity[i], sim.mass()[i], f.volume[i], out.neighbours[i], out.kernel_sum[i], 0, 0, 0,
+        0, 0, 0);
   // Ghosts show their viscous-term velocity u_g^V; u_B is written beside it.
   for (std::size_t j = 0; j < g.size(); ++j)
     add(g.position[0][j], g.position[1][j], 1, g.solid[j], g.pressure[j], g.density[j], g.u_V[0][j],
-        g.u_V[1][j], 0.0, g.mass, g.volume[j], 0, g.mirror[0][j], g.mirror[1][j], g.normal[0][j],
-        g.normal[1][j], g.u_B[0][j], g.u_B[1][j]);
+        g.u_V[1][j], 0.0, g.mass, g.volume[j], 0, 0.0, g.mirror[0][j], g.mirror[1][j],
+        g.normal[0][j], g.normal[1][j], g.u_B[0][j], g.u_B[1][j]);
   return frame;
 }
 

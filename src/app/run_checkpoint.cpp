@@ -111,6 +111,12 @@ void write_run_checkpoint(const std::filesystem::path& path, const std::string& 
   r.integers["tracker_frames"] = static_cast<std::int64_t>(run.tracker_frames);
   r.integers["particles_inside_bodies"] = static_cast<std::int64_t>(run.particles_inside_bodies);
   r.scalars["max_penetration_dx"] = run.max_penetration_dx;
+  r.integers["largest_grazing"] = static_cast<std::int64_t>(run.largest_grazing);
+  r.integers["largest_entry"] = static_cast<std::int64_t>(run.largest_entry);
+  r.integers["grazing_samples"] = run.grazing_samples;
+  r.integers["entry_samples"] = run.entry_samples;
+  r.integers["entry_episodes"] = run.entry_episodes;
+  r.integers["in_entry_episode"] = run.in_entry_episode ? 1 : 0;
   std::filesystem::create_directories(path.parent_path());
   io::write_checkpoint(path, r);
 }
@@ -153,6 +159,12 @@ RunCheckpoint read_run_checkpoint(const std::filesystem::path& path) {
   run.particles_inside_bodies =
       static_cast<std::size_t>(need(r.integers, "particles_inside_bodies", path));
   run.max_penetration_dx = need(r.scalars, "max_penetration_dx", path);
+  run.largest_grazing = static_cast<std::size_t>(need(r.integers, "largest_grazing", path));
+  run.largest_entry = static_cast<std::size_t>(need(r.integers, "largest_entry", path));
+  run.grazing_samples = static_cast<long>(need(r.integers, "grazing_samples", path));
+  run.entry_samples = static_cast<long>(need(r.integers, "entry_samples", path));
+  run.entry_episodes = static_cast<long>(need(r.integers, "entry_episodes", path));
+  run.in_entry_episode = need(r.integers, "in_entry_episode", path) != 0;
   return c;
 }
 

@@ -24,6 +24,12 @@ struct RunRecord {
   std::size_t particle_frames = 0, body_frames = 0, tracker_frames = 0;
   std::size_t particles_inside_bodies = 0;
   double max_penetration_dx = 0.0;
+  // Ledger samples with fluid inside a body: grazing (within 0.5 dx of the surface) and
+  // entry (deeper), each with its largest count; an entry episode is a run of samples
+  // with entry, warned about once.
+  std::size_t largest_grazing = 0, largest_entry = 0;
+  long grazing_samples = 0, entry_samples = 0, entry_episodes = 0;
+  bool in_entry_episode = false;
 };
 
 struct RunCheckpoint {

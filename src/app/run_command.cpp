@@ -14,6 +14,7 @@
 #include "ledger_plots.hpp"
 #include "output_frames.hpp"
 #include "parallel.hpp"
+#include "penetration_record.hpp"
 #include "phase_clock.hpp"
 #include "pictures.hpp"
 #include "progress.hpp"
@@ -246,15 +247,8 @@ RunOutcome run_case(const io::LoadedCase& loaded, const std::filesystem::path& o
     record.ledger.rows.push_back(values);
     record.forces.rows.push_back(force_values(sim, row));
     forces_csv.append(record.forces.rows.back());
-    const Simulation::Penetration inside = sim.particles_inside_bodies();
-    const double depth = inside.max_depth / c.resolution.dx;
-    if (inside.count > record.particles_inside_bodies || depth > record.max_penetration_dx)
-      std::fprintf(stderr,
-                   "\ndeltasph: warning: %zu fluid particles inside a body at t = %.6g, the "
-                   "deepest %.3g dx below its surface\n",
-                   inside.count, row.t, depth);
-    record.particles_inside_bodies = std::max(record.particles_inside_bodies, inside.count);
-    record.max_penetration_dx = std::max(record.max_penetration_dx, depth);
+    note_penetration(sim.particles_inside_bodies(kGrazingDepth * c.resolution.dx), sim, row.t,
+                     record);
     summary.output_times.ledger_s += clock.lap();
   };
 
@@ -322,6 +316,11 @@ RunOutcome run_case(const io::LoadedCase& loaded, const std::filesystem::path& o
   summary.mirror_nodes_without_fluid = sim.extension_counts().empty;
   summary.particles_inside_bodies = record.particles_inside_bodies;
   summary.max_penetration_dx = record.max_penetration_dx;
+  summary.largest_grazing = record.largest_grazing;
+  summary.largest_entry = record.largest_entry;
+  summary.grazing_samples = record.grazing_samples;
+  summary.entry_samples = record.entry_samples;
+  summary.entry_episodes = record.entry_episodes;
   summary.tracker_projections = sim.tracker_projections();
   summary.last_checkpoint = last_checkpoint.string();
   io::write_summary(out / "summary.json", summary);

@@ -19,6 +19,11 @@ expect_status("missing case file exits 1" 1 "nope.toml: cannot open" ${app} chec
 expect_status("negative dx exits 1" 1 "resolution.dx: must be positive" ${app} run ${tg} --set resolution.dx=-0.1 --out ${work}/neg)
 expect_status("unknown option exits 1" 1 "unknown option --frobnicate" ${app} run --frobnicate)
 expect_status("check prints counts and cost" 0 "10000 fluid.*dt = .*cost" ${app} check ${tg})
+expect_status("check shows the scheme's shifting" 0 "scheme: shifting = delta_plus, viscous_extension = u0m"
+              ${app} check ${tg} --set scheme.shifting=delta_plus)
+expect_status("an unknown shifting exits 1 with the known ones" 1
+              "scheme.shifting.*unknown shifting 'lind' [(]known: none, delta_plus[)]"
+              ${app} check ${tg} --set scheme.shifting=lind)
 
 # Geometry reaches the command: counts per solid, and refusals naming the file.
 set(cases ${PROJECT_SOURCE_DIR}/cases)

@@ -28,7 +28,12 @@ summary_figures() {
                 "max_relative_eq17_residual ghost_extension.shepard_fallbacks " \
                 "ghost_extension.mirror_nodes_without_fluid " \
                 "particles_inside_bodies.largest_count " \
-                "particles_inside_bodies.deepest_below_surface_dx trackers.count " \
+                "particles_inside_bodies.deepest_below_surface_dx " \
+                "particles_inside_bodies.grazing_largest_count " \
+                "particles_inside_bodies.grazing_samples " \
+                "particles_inside_bodies.entry_largest_count " \
+                "particles_inside_bodies.entry_samples " \
+                "particles_inside_bodies.entry_episodes trackers.count " \
                 "trackers.projections threads version", keys, " ")
       for (k = 1; k <= n; k++) wanted[keys[k]] = 1
     }

@@ -30,8 +30,7 @@ OutlineSpec turned_square(double angle, Vec center, double scale) {
 
 } // namespace
 
-TEST_CASE("fluid lattice lies outside every body no nearer than dx/2 and volumes add up",
-          "[lattice]") {
+TEST_CASE("fluid lattice is every lattice point outside the body and volumes add up", "[lattice]") {
   const double lo = -2, hi = 2, dx = 0.05;
   struct Body {
     std::string label;
@@ -63,8 +62,9 @@ TEST_CASE("fluid lattice lies outside every body no nearer than dx/2 and volumes
     // The outline is exact for polygons and within 1.2e-6 R of the curve otherwise.
     const bool exact = body.spec.shape == "polygon";
     const double tol = exact ? 1e-12 : 1e-5 * dx;
+    // The lattice is cut at the surface itself: every point outside is fluid.
     auto clear = [&](const Vec& p) {
-      return !polygon_contains(loop, p) && polygon_distance(loop, p) >= 0.5 * dx - tol;
+      return !polygon_contains(loop, p) && polygon_distance(loop, p) > tol;
     };
     for (const Vec& p : scene.fluid) {
       CHECK(p.x() > lo);
@@ -78,7 +78,7 @@ TEST_CASE("fluid lattice lies outside every body no nearer than dx/2 and volumes
     if (exact || body.spec.shape == "circle") {
       auto expected = enumerate(lo, hi, dx, 0, [&](const Vec& p) {
         if (body.spec.shape == "circle")
-          return (p - body.spec.center).norm() >= body.spec.radius + 0.5 * dx - 1e-12;
+          return (p - body.spec.center).norm() > body.spec.radius + 1e-12;
         return clear(p);
       });
       CHECK(fluid == expected);
@@ -153,11 +153,23 @@ TEST_CASE("polygon ghosts of a square and NACA 0012 and an L shape match the bru
       return polygon_contains(loop, p) && polygon_distance(loop, p) <= 2 * h + 1e-12;
     });
     CHECK(keys(s.ghost_position, c, lo, dx) == expected);
+    std::size_t split = 0;
     for (std::size_t g = 0; g < s.ghost_count(); ++g) {
       const Vec rg = s.ghost_position[g] + c, rs = s.surface_point[g] + c;
       const Vec m = s.mirror_node[g] + c, n = s.normal[g];
       const double depth = (rs - rg).norm();
       CHECK(depth <= 2 * h + 1e-12);
+      // A point near a corner or in a thin tip is two ghosts, one after the other: the
+      // second mirrored through its other face, each seen from its own side.
+      if (g > 0 && s.ghost_position[g] == s.ghost_position[g - 1]) {
+        ++split;
+        CHECK(depth >= polygon_distance(loop, rg) - 1e-12);
+        CHECK((s.sight_normal[g] + s.sight_normal[g - 1]).norm() < 1e-15);
+        CHECK(s.sight_plane[g] == Approx(-s.sight_plane[g - 1]).margin(1e-9));
+        CHECK(polygon_distance(loop, rs) < 1e-12);
+        CHECK((m - (2 * rs - rg)).norm() < 1e-14);
+        continue;
+      }
       CHECK(depth == Approx(polygon_distance(loop, rg)).margin(1e-12)); // r_s is the nearest
       CHECK(polygon_distance(loop, rs) < 1e-12);
       CHECK(n.norm() == Approx(1.0).epsilon(1e-14));
@@ -168,6 +180,7 @@ TEST_CASE("polygon ghosts of a square and NACA 0012 and an L shape match the bru
         CHECK(polygon_distance(loop, m) == Approx(depth).margin(1e-12));
       }
     }
+    CHECK(split > 0); // every one of these has corners or a thin tip
   }
 }
 
@@ -201,6 +214,14 @@ TEST_CASE("ellipse at 30 degrees: ghosts against the analytic ellipse equation",
     const double depth = (rs - rg).norm();
     interior += level(rg) <= 1.0 ? 1 : 0;
     CHECK(depth <= 2 * h + 1e-12);
+    if (g > 0 && s.ghost_position[g] == s.ghost_position[g - 1]) {
+      // A split copy near an end (Shape::second_face): mirrored through the outline
+      // polygon's far side, seen from the other side of its partner's.
+      CHECK((s.sight_normal[g] + s.sight_normal[g - 1]).norm() < 1e-15);
+      CHECK(polygon_distance(s.outline, rs) < 1e-12);
+      CHECK((m - (2 * rs - rg)).norm() < 1e-14);
+      continue;
+    }
     CHECK(level(rs) == Approx(1.0).epsilon(1e-12)); // r_s on the ellipse
     const Vec q = body(rs), grad_body(q.x() / (a * a), q.y() / (b * b));
     const Vec grad(std::cos(t) * grad_body.x() - std::sin(t) * grad_body.y(),
@@ -272,7 +293,7 @@ TEST_CASE("two bodies keep their own ghosts and the fluid avoids both repeatably
   for (std::size_t k = 0; k < 3; ++k)
     CHECK(one.solids[k].ghost_position == two.solids[k].ghost_position);
   for (const Vec& p : one.fluid) {
-    CHECK((p - Vec(-0.8, 0.0)).norm() >= 0.4 + 0.025 - 1e-12);
+    CHECK((p - Vec(-0.8, 0.0)).norm() > 0.4);
     CHECK_FALSE(polygon_contains(one.solids[1].outline, p));
   }
 }

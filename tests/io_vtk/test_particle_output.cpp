@@ -76,6 +76,7 @@ ParticleFrame make_frame(std::size_t n_fluid, std::size_t n_ghost, double time, 
     f.mass.push_back(1.0e-3 * (1.5 + uniform(random)));
     f.volume.push_back(1.0e-6 * (1.5 + uniform(random)));
     f.neighbours.push_back(static_cast<int>(20 + i % 17));
+    f.kernel_sum.push_back(ghost ? 0.0 : 0.9 + 0.2 * uniform(random));
     f.mirror_x.push_back(ghost ? uniform(random) : 0.0);
     f.mirror_y.push_back(ghost ? uniform(random) : 0.0);
     f.normal_x.push_back(ghost ? uniform(random) : 0.0);
@@ -233,8 +234,8 @@ TEST_CASE("a .vtu read back with VTK's reader gives exactly the particle arrays 
     names.insert(data->GetArrayName(a));
   }
   CHECK(names == std::set<std::string>{"type", "solid", "pressure", "density", "velocity",
-                                       "vorticity", "mass", "volume", "neighbours", "mirror_node",
-                                       "normal", "u_B"});
+                                       "vorticity", "mass", "volume", "neighbours", "kernel_sum",
+                                       "mirror_node", "normal", "u_B"});
   check_scalar(data, "type", frame.type);
   check_scalar(data, "solid", frame.solid);
   check_scalar(data, "pressure", frame.pressure);
@@ -244,6 +245,7 @@ TEST_CASE("a .vtu read back with VTK's reader gives exactly the particle arrays 
   check_scalar(data, "mass", frame.mass);
   check_scalar(data, "volume", frame.volume);
   check_scalar(data, "neighbours", frame.neighbours);
+  check_scalar(data, "kernel_sum", frame.kernel_sum);
   check_vector(data, "mirror_node", frame.mirror_x, frame.mirror_y);
   check_vector(data, "normal", frame.normal_x, frame.normal_y);
   check_vector(data, "u_B", frame.uB_x, frame.uB_y);

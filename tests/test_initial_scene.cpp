@@ -1,0 +1,75 @@
+// The initial scene without holes: the lattice cut at the body's surface itself, so that
+// the kernel sum sum_j W_ij V_j over fluid and the ghosts a particle sees is 1 for every
+// particle of the first layers round a body, smooth or with corners and thin tips.
+#include "boundary_scene.hpp"
+#include "case_file.hpp"
+#include "simulation.hpp"
+#include "solid.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+using namespace dsph;
+using namespace dsph::boundary_test;
+
+namespace {
+
+struct KernelSumRange {
+  double lowest = 1.0, highest = 1.0;
+  std::size_t particles = 0; // fluid particles within the kernel support of the surface
+};
+
+// Over the fluid particles within 2h of the body's outline at t = 0.
+KernelSumRange first_layers(const std::string& case_file, std::vector<std::string> overrides) {
+  overrides.push_back("resolution.D_over_dx=20");
+  const io::LoadedCase loaded =
+      io::load_case(std::string(DELTASPH_SOURCE_DIR "/cases/") + case_file, overrides);
+  Simulation sim = make_simulation(loaded.data);
+  const OutputFields& out = sim.output_fields();
+  const Solid& body = sim.solids().front();
+  REQUIRE(!body.is_walls());
+  const RigidState state = rigid_state(body.motion, 0.0);
+  const double reach = 2.0 * loaded.data.h();
+  const StateView<const double> y = sim.state();
+  KernelSumRange range;
+  for (std::size_t i = 0; i < sim.fluid_count(); ++i) {
+    if (distance_to_outline(body, state, Vec(y.r[0][i], y.r[1][i])) > reach)
+      continue;
+    ++range.particles;
+    range.lowest = std::min(range.lowest, out.kernel_sum[i]);
+    range.highest = std::max(range.highest, out.kernel_sum[i]);
+  }
+  return range;
+}
+
+void check_full_support(const std::string& case_file, const std::vector<std::string>& overrides) {
+  const KernelSumRange range = first_layers(case_file, overrides);
+  INFO(case_file << ": " << range.particles << " particles within 2h, kernel sum in ["
+                 << range.lowest << ", " << range.highest << "]");
+  REQUIRE(range.particles > 100);
+  CHECK(range.lowest > 0.99);
+  CHECK(range.highest < 1.01);
+}
+
+} // namespace
+
+TEST_CASE("Initial scene: the kernel sum is 1 within 1 % round a circle") {
+  check_full_support("cylinder.toml", {});
+}
+
+TEST_CASE("Initial scene: the kernel sum is 1 within 1 % round the paper's inclined ellipse") {
+  check_full_support("ellipse.toml", {});
+}
+
+TEST_CASE("Initial scene: the kernel sum is 1 within 1 % round a square, on and off the lattice") {
+  check_full_support("square_prism.toml", {"body[0].angle_deg=0.0"});
+  check_full_support("square_prism.toml", {"body[0].angle_deg=45.0"});
+  check_full_support("square_prism.toml", {"body[0].angle_deg=10.0"});
+}
+
+TEST_CASE("Initial scene: the kernel sum is 1 within 1 % round the NACA 0012, trailing edge too") {
+  check_full_support("naca0012.toml", {});
+}
