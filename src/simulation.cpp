@@ -249,7 +249,8 @@ std::size_t Simulation::memory_bytes() const {
   std::size_t total = bytes(y_) + bytes(mass_) + rk_.memory_bytes();
   total += bytes(fields_.pressure) + bytes(fields_.volume);
   for (int a = 0; a < dim; ++a)
-    total += bytes(fields_.position[a]) + bytes(fields_.density_gradient[a]);
+    total += bytes(fields_.position[a]) + bytes(fields_.density_gradient[a]) +
+             bytes(fields_.shift_velocity[a]);
   return total + grid_.memory_bytes() + tracker_interpolation_.memory_bytes() +
          neighbour_lists_.memory_bytes();
 }
