@@ -340,13 +340,23 @@ LoadedCase load_case_text(const std::string& text, const std::string& source,
     overridden.insert(apply_override(table, o));
   CaseReader checked(std::move(table), source, overridden);
   checked.check_known_keys();
+  const bool background_pressure_given = bool(checked.table().at_path("fluid.p_background"));
   fill_defaults(checked.table());
   LoadedCase loaded;
+  loaded.background_pressure_given = background_pressure_given;
   loaded.data = read_case(checked, directory);
   loaded.source = source;
   loaded.directory = directory;
   loaded.resolved_toml = resolved_case_text(checked.table(), loaded.data, source);
   return loaded;
+}
+
+void set_default_background_pressure(LoadedCase& loaded, double value, const std::string& why) {
+  loaded.data.fluid.p_background = value;
+  loaded.background_pressure_why = why;
+  loaded.resolved_toml =
+      with_derived_value(loaded.resolved_toml, "fluid.p_background", value,
+                         "p_background: not given; the default for this flow, " + why);
 }
 
 LoadedCase load_case(const std::filesystem::path& path, const std::vector<std::string>& overrides) {

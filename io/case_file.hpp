@@ -17,7 +17,15 @@ struct LoadedCase {
   std::string source;              // the file name, or "built-in default case"
   std::filesystem::path directory; // relative paths in the case are relative to it
   std::string resolved_toml;       // every key, defaults filled, units stated
+  // Whether the case (or an override) names fluid.p_background; if not, the command sets
+  // the flow's default (dsph::default_background_pressure) with the call below.
+  bool background_pressure_given = true;
+  std::string background_pressure_why; // the default's rule and figures, when it is one
 };
+
+// Sets the background pressure of a case that names none, in the case and in its resolved
+// text (with a comment line saying it is the default and why).
+void set_default_background_pressure(LoadedCase& loaded, double value, const std::string& why);
 
 // overrides are "dotted.key=VALUE" strings, VALUE in TOML syntax (bare words are
 // taken as strings). Throws InputError naming the file, key or override.

@@ -15,7 +15,9 @@ const std::vector<KeySpec>& case_schema() {
       {"fluid.Re", T::real, nullptr, "-", "Reynolds number U L / nu (or give fluid.nu)"},
       {"fluid.c0", T::real, nullptr, "m/s", "numerical speed of sound (or give fluid.mach)"},
       {"fluid.mach", T::real, nullptr, "-", "U / c0 (or give fluid.c0)"},
-      {"fluid.p_background", T::real, "0.0", "Pa", "background pressure of the state equation"},
+      {"fluid.p_background", T::real, "0.0", "Pa",
+       "background pressure of the state equation; if not given, set from the flow's speeds "
+       "to keep the fluid out of tension (deltasph check prints it and why)"},
       {"fluid.gravity", T::vec2, "[0.0, 0.0]", "m/s^2", "body force per unit mass"},
       {"reference.U", T::real, "1.0", "m/s", "reference speed for Re, Cd, Cl and tU/L"},
       {"reference.L", T::real, "1.0", "m", "reference length (body diameter D)"},

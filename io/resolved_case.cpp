@@ -131,4 +131,18 @@ std::string resolved_case_text(const toml::table& table, const Case& c, const st
   return out.str();
 }
 
+std::string with_derived_value(const std::string& resolved, const std::string& path, double value,
+                               const std::string& note) {
+  const KeySpec* k = find_key(path);
+  const std::string name = path.substr(path.find('.') + 1);
+  const std::size_t at = resolved.find("\n" + name + " = ");
+  if (!k || at == std::string::npos)
+    return resolved; // not a resolved key: nothing to set
+  const std::size_t end = resolved.find('\n', at + 1);
+  std::ostringstream line;
+  write_key(line, *k, name, shortest(value));
+  return resolved.substr(0, at + 1) + "# " + note + "\n" + line.str() +
+         (end == std::string::npos ? "" : resolved.substr(end + 1));
+}
+
 } // namespace dsph::io

@@ -1,6 +1,7 @@
 # The delta-SPH core: no CGAL, VTK or HDF5 here.
 add_library(deltasph_core
   atomic_file.cpp
+  background_pressure.cpp
   body_clearance.cpp
   body_motion.cpp
   density_gradient.cpp

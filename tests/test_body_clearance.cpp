@@ -1,5 +1,6 @@
-// Bodies whose motion would carry them into a wall or into each other before the run's
-// end are refused before it starts, with the time it would happen.
+// Bodies that lie, or whose motion would carry them, within the kernel support 2h of a wall
+// or of each other, or into them, before the run's end are refused before it starts, with
+// the gap, the time it would happen and, at the start, the resolution that resolves it.
 #include "body_clearance.hpp"
 #include "input_error.hpp"
 
@@ -26,10 +27,17 @@ Solid disc(const std::string& name, const Vec& centre, double r, const Vec& v) {
   return s;
 }
 
+// The same solid at rest (the fixed law).
+Solid fixed(Solid s) {
+  s.motion = MotionLaw{};
+  return s;
+}
+
 // The message of the InputError the check throws, or "" if it accepts.
-std::string refusal(const std::vector<Solid>& solids, const Domain& d, double dt, long steps) {
+std::string refusal(const std::vector<Solid>& solids, const Domain& d, double dt, long steps,
+                    const Clearance& clearance = Clearance{}) {
   try {
-    check_motion_clearance(solids, d, dt, steps);
+    check_motion_clearance(solids, d, clearance, dt, steps);
   } catch (const InputError& e) {
     return e.what();
   }
@@ -69,4 +77,50 @@ TEST_CASE("Bodies carried into each other are refused at the time they meet") {
   const double t = std::stod(m.substr(m.find("at t = ") + 7));
   CHECK(t >= 1.2);
   CHECK(t <= 1.21 + 1e-9);
+}
+
+TEST_CASE(
+    "A body within 2h of a wall is refused with the gap and the resolution that resolves it") {
+  const Domain tank{{0.0, 0.0}, {5.0, 2.0}, {false, false}};
+  // A cylinder of D = 1 at rest, 0.1 D above the floor; h/dx = 2.
+  const std::vector<Solid> at_rest = {fixed(disc("cyl", Vec(2.0, 0.6), 0.5, Vec(0.0, 0.0)))};
+  const Clearance d_over_dx_20{0.2, 2.0, 1.0}; // dx = 0.05: 2h = 0.2 > 0.1
+  const std::string m = refusal(at_rest, tank, 0.01, 100, d_over_dx_20);
+  INFO(m);
+  CHECK_THAT(m, Catch::Contains("body 'cyl': it lies 0.1 m from the tank's wall y = 0") &&
+                    Catch::Contains("2h = 0.2 m") && Catch::Contains("dx <= 0.025 m") &&
+                    Catch::Contains("resolution.D_over_dx >= 40"));
+  // At the resolution the message names, 2h equals the gap: accepted.
+  CHECK(refusal(at_rest, tank, 0.01, 100, Clearance{0.1, 2.0, 1.0}).empty());
+  // A body carried towards a wall is refused when it comes within 2h, before it touches:
+  // the rightmost vertex from x = 2.5 at 1 m/s is 0.2 from x = 5 at t = 2.3.
+  const std::vector<Solid> moving = {disc("cyl", Vec(2.0, 1.0), 0.5, Vec(1.0, 0.0))};
+  CHECK(refusal(moving, tank, 0.01, 229, d_over_dx_20).empty());
+  const std::string near = refusal(moving, tank, 0.01, 300, d_over_dx_20);
+  INFO(near);
+  CHECK_THAT(near,
+             Catch::Contains(
+                 "within the kernel support 2h = 0.2 m of the tank's wall x = 5 at t = 2.31 s"));
+}
+
+TEST_CASE("Bodies within 2h of each other are refused, at the start and along their motion") {
+  const Domain tank{{0.0, 0.0}, {8.0, 2.0}, {false, false}};
+  const Clearance support{0.2, 2.0, 1.0};
+  // 0.15 apart at rest: dx <= 0.15 / 4 resolves it, D/dx >= 27.
+  std::vector<Solid> apart = {fixed(disc("a", Vec(1.0, 1.0), 0.4, Vec(0.0, 0.0))),
+                              fixed(disc("b", Vec(1.95, 1.0), 0.4, Vec(0.0, 0.0)))};
+  const std::string m = refusal(apart, tank, 0.01, 100, support);
+  INFO(m);
+  CHECK_THAT(m, Catch::Contains("bodies 'a' and 'b': they lie 0.15 m apart") &&
+                    Catch::Contains("resolution.D_over_dx >= 27"));
+  // 0.25 apart: clear of 2h = 0.2.
+  apart[1].reference_point = Vec(2.05, 1.0);
+  CHECK(refusal(apart, tank, 0.01, 100, support).empty());
+  // Gap 1.2 closed at 1 m/s: within 0.2 after t = 1.0, before they meet at 1.2.
+  const std::vector<Solid> closing = {disc("a", Vec(1.0, 1.0), 0.4, Vec(1.0, 0.0)),
+                                      disc("b", Vec(3.0, 1.0), 0.4, Vec(0.0, 0.0))};
+  const std::string near = refusal(closing, tank, 0.01, 200, support);
+  INFO(near);
+  CHECK_THAT(near, Catch::Contains("their motions carry them within the kernel support 2h = 0.2 m "
+                                   "of each other at t = 1.01 s"));
 }

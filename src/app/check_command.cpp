@@ -1,6 +1,7 @@
 // `deltasph check`: validate a case and its geometry, and report what a run of it
 // would hold and cost.
 #include "commands.hpp"
+#include "flow_defaults.hpp"
 
 #include "body_clearance.hpp"
 #include "case_file.hpp"
@@ -25,11 +26,13 @@ constexpr double reference_updates_per_s = 2.0e6;
 } // namespace
 
 int check_command(const Options& options) {
-  const io::LoadedCase loaded = io::load_case(*options.case_path, options.overrides);
+  io::LoadedCase loaded = io::load_case(*options.case_path, options.overrides);
+  resolve_flow_defaults(loaded);
   const Case& c = loaded.data;
   const geometry::Scene scene = geometry::build_scene(c);
   const TimeStep ts = choose_time_step(c);
-  check_motion_clearance(geometry::make_solids(c, scene), c.domain, ts.dt, ts.steps);
+  check_motion_clearance(geometry::make_solids(c, scene), c.domain, kernel_clearance(c), ts.dt,
+                         ts.steps);
   std::size_t ghosts = 0;
   for (const geometry::Solid& s : scene.solids)
     ghosts += s.ghost_count();
@@ -48,6 +51,10 @@ int check_command(const Options& options) {
   for (const ViscousExtensionName& e : viscous_extensions())
     if (e.value == c.scheme.viscous_extension)
       extension = e.name;
+  std::printf("  p_background = %.6g Pa (%s)\n", c.fluid.p_background,
+              loaded.background_pressure_given
+                  ? "given in the case"
+                  : ("default: " + loaded.background_pressure_why).c_str());
   std::printf("  scheme: shifting = %s, viscous_extension = %s, delta = %.4g\n",
               shifting_name(c.scheme.shifting), extension.c_str(), c.scheme.delta);
   if (c.trackers.enabled())

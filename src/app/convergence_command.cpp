@@ -1,6 +1,7 @@
 // `deltasph convergence`: the case at several resolutions D/dx, one after the other,
 // and the observed convergence of the extra power terms of eq. (18).
 #include "commands.hpp"
+#include "flow_defaults.hpp"
 
 #include "atomic_file.hpp"
 #include "csv_table.hpp"
@@ -77,7 +78,8 @@ int convergence_command(const Options& options) {
   for (const double resolution : options.resolutions) {
     std::vector<std::string> overrides = options.overrides;
     overrides.push_back("resolution.D_over_dx=" + std::to_string(resolution));
-    const io::LoadedCase loaded = io::load_case(*options.case_path, overrides);
+    io::LoadedCase loaded = io::load_case(*options.case_path, overrides);
+    resolve_flow_defaults(loaded);
     char name[32];
     std::snprintf(name, sizeof name, "D_over_dx_%g", resolution);
     std::optional<LedgerHistory> ledger;

@@ -2,6 +2,7 @@
 // time.end and write the resolved case, the ledger, the frames, the pictures, the
 // checkpoints and the summary.
 #include "commands.hpp"
+#include "flow_defaults.hpp"
 
 #include "atomic_file.hpp"
 #include "body_clearance.hpp"
@@ -35,11 +36,13 @@ namespace dsph::app {
 namespace {
 
 io::LoadedCase load(const Options& o, const RunCheckpoint* checkpoint) {
-  if (o.case_path)
-    return io::load_case(*o.case_path, o.overrides);
-  if (checkpoint) // the checkpoint's own case; its file paths are absolute
-    return io::load_case_text(checkpoint->case_toml, *o.restart + " (its case)", ".", o.overrides);
-  return io::load_default_case(o.overrides);
+  io::LoadedCase loaded =
+      o.case_path ? io::load_case(*o.case_path, o.overrides)
+      : checkpoint // the checkpoint's own case; its file paths are absolute
+          ? io::load_case_text(checkpoint->case_toml, *o.restart + " (its case)", ".", o.overrides)
+          : io::load_default_case(o.overrides);
+  resolve_flow_defaults(loaded);
+  return loaded;
 }
 
 // A restart writes into the run folder that holds checkpoints/FILE, unless told.
@@ -114,7 +117,8 @@ RunOutcome run_case(const io::LoadedCase& loaded, const std::filesystem::path& o
       geometry::build_scene(c); // checks the geometry before anything runs
   std::vector<Solid> solids = geometry::make_solids(c, scene);
   const TimeStep steps = choose_time_step(c);
-  check_motion_clearance(solids, c.domain, steps.dt, steps.steps); // and the bodies' paths
+  check_motion_clearance(solids, c.domain, kernel_clearance(c), steps.dt,
+                         steps.steps); // and the bodies' paths
   Simulation sim(c, initial_particles(c, scene.fluid), std::move(solids));
   const TimeStep& ts = sim.time_step();
   RunRecord record(c.time.vtu_every, c.time.png_every, c.time.checkpoint_every, ts.dt);

@@ -21,6 +21,14 @@ expect_status("unknown option exits 1" 1 "unknown option --frobnicate" ${app} ru
 expect_status("check prints counts and cost" 0 "10000 fluid.*dt = .*cost" ${app} check ${tg})
 expect_status("check shows the scheme's shifting" 0 "scheme: shifting = delta_plus, viscous_extension = u0m"
               ${app} check ${tg} --set scheme.shifting=delta_plus)
+# A case that names no background pressure gets the flow's default, and check says why;
+# one that names it keeps it.
+expect_status("check prints the default background pressure and why" 0
+              "p_background = 1.92733 Pa [(]default: rho0 [[]1.5 [(]U / [(]1 - b[)][)]\\^2 [+] a l[]] for body 'wing': U = 1 m/s.*b = 0.0674718 its blockage"
+              ${app} check ${PROJECT_SOURCE_DIR}/cases/naca0012.toml)
+expect_status("check prints a given background pressure as given" 0
+              "p_background = 0.5 Pa [(]given in the case[)]"
+              ${app} check ${PROJECT_SOURCE_DIR}/cases/naca0012.toml --set fluid.p_background=0.5)
 expect_status("an unknown shifting exits 1 with the known ones" 1
               "scheme.shifting.*unknown shifting 'lind' [(]known: none, delta_plus[)]"
               ${app} check ${tg} --set scheme.shifting=lind)
@@ -32,14 +40,22 @@ expect_status("check builds an STL body" 0 "solid prism .* ghosts" ${app} check 
 expect_status("a self-intersecting polygon exits 1 naming the file" 1 "bowtie.poly.*intersect" ${app} check ${CMAKE_CURRENT_SOURCE_DIR}/data/bowtie.toml)
 expect_status("a body outside the tank exits 1" 1 "not inside the tank" ${app} check ${cases}/square_prism.toml --set body[0].center=[0.2,2])
 # A motion that carries the body into the wall before time.end: the cylinder's front
-# reaches x = 22 at tU/D = 20 (after the ramp its centre is at 1.5 + t), so check and
-# run both refuse tU/D = 30 before anything runs.
+# comes within 2h = 0.2 of x = 22 after tU/D = 19.8 (after the ramp its centre is at
+# 1.5 + t), at the first step after it, so check and run both refuse tU/D = 30 before
+# anything runs.
 expect_status("a body carried out of the tank is refused by check, naming the time" 1
-              "body 'cylinder': its motion carries it to the tank's wall x = 22 at t = 20 s"
+              "body 'cylinder': its motion carries it within the kernel support 2h = 0.2 m of the tank's wall x = 22 at t = 19.809[0-9]* s"
               ${app} check ${cases}/cylinder.toml --set time.end=30)
 expect_status("a body carried out of the tank is refused by run before it starts" 1
-              "wall x = 22 at t = 20 s"
+              "wall x = 22 at t = 19.809[0-9]* s"
               ${app} run ${cases}/cylinder.toml --set time.end=30 --out ${work}/leaves)
+# A cylinder 0.1 D above the floor: 2h = 0.2 D at D/dx = 20 would put the mirror nodes of
+# its ghosts inside the floor; refused with the resolution that resolves the gap.
+expect_status("a body within 2h of a wall is refused naming the gap and the resolution" 1
+              "body 'cylinder': it lies 0.1 m from the tank's wall y = 0, closer than the kernel support 2h = 0.2 m.*resolution.D_over_dx >= 40"
+              ${app} check ${cases}/cylinder.toml --set body[0].center=[2.0,0.6])
+expect_status("a body 2h from a wall at the resolution named is accepted" 0 "valid"
+              ${app} check ${cases}/cylinder.toml --set body[0].center=[2.0,0.6] --set resolution.D_over_dx=40)
 
 # The convergence study in miniature: two resolutions of the moving cylinder over the
 # start, each in its own folder, and convergence.csv with a finite observed order.

@@ -1,0 +1,30 @@
+// The background pressure of a case that names none, from its bodies and their motions.
+#include "flow_defaults.hpp"
+
+#include "background_pressure.hpp"
+#include "geometry/scene.hpp"
+#include "time_step.hpp"
+
+namespace dsph::app {
+
+void resolve_flow_defaults(io::LoadedCase& loaded) {
+  if (loaded.background_pressure_given)
+    return;
+  const Case& c = loaded.data;
+  std::vector<Solid> bodies;
+  for (std::size_t k = 0; k < c.bodies.size(); ++k) {
+    const BodyShape& shape = c.bodies[k].shape;
+    Solid s;
+    s.name = shape.name.empty() ? "body" + std::to_string(k + 1) : shape.name;
+    s.reference_point = shape.center;
+    s.motion = c.bodies[k].motion;
+    for (const Vec& v : geometry::load_outline(shape))
+      s.outline.push_back(v - shape.center);
+    bodies.push_back(std::move(s));
+  }
+  const TimeStep ts = choose_time_step(c);
+  const BackgroundPressure p = default_background_pressure(c, bodies, ts.dt, ts.steps);
+  io::set_default_background_pressure(loaded, p.value, p.why);
+}
+
+} // namespace dsph::app
