@@ -19,6 +19,7 @@ add_library(deltasph_io
   summary.cpp
   checkpoint_file.cpp
   ledger_h5.cpp
+  probe_output.cpp
   hdf5_support.cpp)
 include(vtk_output.cmake)
 target_sources(deltasph_io PRIVATE ${DELTASPH_VTK_OUTPUT_SOURCES})

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <fstream>
 #include <regex>
+#include <set>
 #include <sstream>
 
 namespace dsph::io {
@@ -76,15 +77,17 @@ void insert_default(toml::table& table, const std::string& path, const char* lit
 }
 
 void fill_defaults(toml::table& table) {
-  toml::array* bodies = table["body"].as_array();
   for (const KeySpec& k : case_schema()) {
     if (!k.default_value)
       continue;
     const std::string path = k.path;
-    if (path.rfind("body.", 0) == 0) {
-      for (std::size_t b = 0; bodies && b < bodies->size(); ++b)
-        if (!(*bodies)[b].as_table()->at_path(path.substr(5)))
-          insert_default(*(*bodies)[b].as_table(), path.substr(5), k.default_value);
+    const std::string array = path.substr(0, path.find('.'));
+    if (array == "body" || array == "probe") {
+      toml::array* tables = table[array].as_array();
+      const std::string key = path.substr(array.size() + 1);
+      for (std::size_t b = 0; tables && b < tables->size(); ++b)
+        if (!(*tables)[b].as_table()->at_path(key))
+          insert_default(*(*tables)[b].as_table(), key, k.default_value);
     } else if (!table.at_path(path)) {
       insert_default(table, path, k.default_value);
     }
@@ -207,6 +210,45 @@ void read_box(const CaseReader& in, const std::string& key, Corner& lo, Corner& 
   }
 }
 
+// [[probe]]: a point, or a line of `points` equispaced points from its first end to its
+// second, each name once. Whether a probe lies in the fluid is checked with the scene.
+void read_probes(const CaseReader& in, Case& c) {
+  std::set<std::string> names;
+  for (std::size_t k = 0; k < in.probe_count(); ++k) {
+    const std::string p = "probe[" + std::to_string(k) + "].";
+    Case::Probe probe;
+    probe.name = in.text(p + "name");
+    if (probe.name.empty() || !names.insert(probe.name).second)
+      in.fail(p + "name", "every probe needs a name of its own");
+    if (probe.name == "." || probe.name.find_first_of("/,\"\n") != std::string::npos)
+      in.fail(p + "name", "a probe name may not hold '/', ',', '\"' or a line break, nor be '.' "
+                          "(it names a column of probes.csv and a dataset of probes.h5)");
+    if (in.has(p + "point") == in.has(p + "line"))
+      in.fail(p + "name", "a probe is either a point = [x, y] or a line = [[x0, y0], [x1, y1]]");
+    if (in.has(p + "point")) {
+      probe.points = {in.vec2(p + "point")};
+      if (in.has(p + "points"))
+        in.fail(p + "points", "goes with a line, not a point");
+    } else {
+      const auto ends = in.box(p + "line");
+      const long n = in.has(p + "points") ? in.integer(p + "points") : 0;
+      if (n < 2 || n > 100000)
+        in.fail(p + "points", "a line probe needs points = N with 2 <= N <= 100000");
+      for (long j = 0; j < n; ++j)
+        probe.points.push_back(ends[0] + (ends[1] - ends[0]) * (static_cast<double>(j) / (n - 1)));
+      probe.line = true;
+    }
+    for (const Vec& x : probe.points)
+      for (int a = 0; a < dim; ++a)
+        if (!(x[a] >= c.domain.lo[a] && x[a] <= c.domain.hi[a]))
+          in.fail(p + (probe.line ? "line" : "point"), "lies outside the tank");
+    probe.every = in.real(p + "every");
+    if (!(probe.every >= 0.0))
+      in.fail(p + "every", "must not be negative");
+    c.probes.push_back(std::move(probe));
+  }
+}
+
 void read_trackers(const CaseReader& in, Case& c) {
   c.trackers.bands = static_cast<int>(in.integer("trackers.bands"));
   if (c.trackers.bands < 1)
@@ -304,6 +346,12 @@ Case read_case(CaseReader& in, const std::filesystem::path& directory) {
   if (!(c.time.checkpoint_every >= 0.0))
     in.fail("time.checkpoint_every", "must not be negative");
   read_trackers(in, c);
+  const Vec window =
+      in.has("analysis.window") ? in.vec2("analysis.window") : Vec(0.5 * c.time.end, c.time.end);
+  if (!(window[0] >= 0.0 && window[1] > window[0] && std::isfinite(window[1])))
+    in.fail("analysis.window", "must be [t0, t1] with 0 <= t0 < t1");
+  c.analysis.window_start = window[0];
+  c.analysis.window_end = window[1];
   c.scheme.viscous_extension =
       named_choice(in, "scheme.viscous_extension", viscous_extensions(), "viscous extension");
   c.scheme.shifting = named_choice(in, "scheme.shifting", shifting_laws(), "shifting");
@@ -318,6 +366,7 @@ Case read_case(CaseReader& in, const std::filesystem::path& directory) {
     if (c.domain.length(a) < 3.0 * 2.0 * c.h())
       in.fail("domain.box", "a periodic side must be at least three kernel supports (6h) long");
   }
+  read_probes(in, c);
   for (std::size_t k = 0; k < in.body_count(); ++k) {
     const std::string p = "body[" + std::to_string(k) + "].";
     c.bodies.push_back(

@@ -54,10 +54,10 @@ void CaseReader::check_known_keys(const toml::table& table, const std::string& p
     const std::string path =
         prefix.empty() ? std::string(name.str()) : prefix + "." + std::string(name.str());
     const std::string schema = schema_path(path);
-    if (schema == "body") {
+    if (schema == "body" || schema == "probe") {
       const toml::array* bodies = node.as_array();
       if (!bodies || !bodies->is_array_of_tables())
-        fail_at(path, node, "bodies are given as [[body]] tables");
+        fail_at(path, node, schema + "s are given as [[" + schema + "]] tables");
       for (std::size_t k = 0; k < bodies->size(); ++k)
         check_known_keys(*(*bodies)[k].as_table(), path + "[" + std::to_string(k) + "]");
     } else if (const toml::table* sub = node.as_table()) {
@@ -165,6 +165,11 @@ std::vector<std::string> CaseReader::text_list(const std::string& key) const {
 std::size_t CaseReader::body_count() const {
   const toml::array* bodies = table_["body"].as_array();
   return bodies ? bodies->size() : 0;
+}
+
+std::size_t CaseReader::probe_count() const {
+  const toml::array* probes = table_["probe"].as_array();
+  return probes ? probes->size() : 0;
 }
 
 } // namespace dsph::io

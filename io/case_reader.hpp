@@ -26,7 +26,8 @@ public:
   [[noreturn]] void fail(const std::string& key, const std::string& what) const;
   std::string where(const std::string& key, const toml::node* node = nullptr) const;
 
-  // Refuses keys and sections the schema does not know; [[body]] is an array of tables.
+  // Refuses keys and sections the schema does not know; [[body]] and [[probe]] are
+  // arrays of tables.
   void check_known_keys() const { check_known_keys(table_, ""); }
 
   bool has(const std::string& key) const { return bool(table_.at_path(key)); }
@@ -38,8 +39,9 @@ public:
   std::array<Vec, 2> box(const std::string& key) const;
   PerAxis<bool> bool_pair(const std::string& key) const;
   std::vector<std::string> text_list(const std::string& key) const;
-  // Number of [[body]] tables.
+  // Number of [[body]] and [[probe]] tables.
   std::size_t body_count() const;
+  std::size_t probe_count() const;
 
   const toml::table& table() const { return table_; }
   toml::table& table() { return table_; }

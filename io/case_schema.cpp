@@ -49,8 +49,17 @@ const std::vector<KeySpec>& case_schema() {
       {"render.size", T::vec2, "[1600, 400]", "pixels", "picture width and height"},
       {"render.fields", T::text_list, "[\"trackers\", \"vorticity\"]", "",
        "pictures drawn: trackers (if the case has any), vorticity, pressure"},
+      {"analysis.window", T::vec2, nullptr, "s",
+       "[t0, t1]: the window of the force statistics in summary.json (default the last half "
+       "of the run)"},
       {"initial.flow", T::text, "\"rest\"", "", "initial flow: rest, taylor_green or hydrostatic"},
       {"initial.velocity", T::vec2, "[0.0, 0.0]", "m/s", "uniform velocity added to the flow"},
+      // [[probe]]: one table per probe.
+      {"probe.name", T::text, nullptr, "", "probe name (required), in probes.csv and probes.h5"},
+      {"probe.point", T::vec2, nullptr, "m", "a point probe at [x, y]"},
+      {"probe.line", T::box, nullptr, "m", "a line probe from [x0, y0] to [x1, y1]"},
+      {"probe.points", T::integer, nullptr, "-", "line: the number of equispaced points"},
+      {"probe.every", T::real, "0.0", "s", "sampling interval (0: at every ledger sample)"},
       // [[body]]: one table per solid body.
       {"body.name", T::text, nullptr, "", "body name (default body<k>), used in ledger columns"},
       {"body.shape", T::text, nullptr, "", "circle, ellipse, polygon or stl (required)"},

@@ -49,4 +49,23 @@ Handle string_type(std::size_t size, const Calls& calls) {
   return type;
 }
 
+void write_columns_attribute(hid_t object, const std::vector<std::string>& columns,
+                             const Calls& calls) {
+  std::size_t width = 1;
+  for (const std::string& name : columns)
+    width = std::max(width, name.size());
+  std::string names(width * columns.size(), '\0');
+  for (std::size_t k = 0; k < columns.size(); ++k)
+    names.replace(k * width, columns[k].size(), columns[k]);
+  const Handle type = string_type(width, calls);
+  const hsize_t count = columns.size();
+  const Handle space(calls.id(H5Screate_simple(1, &count, nullptr), "creating a dataspace"),
+                     H5Sclose);
+  const Handle attribute(
+      calls.id(H5Acreate2(object, "columns", type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
+               "creating attribute columns"),
+      H5Aclose);
+  calls.status(H5Awrite(attribute.get(), type.get(), names.data()), "writing attribute columns");
+}
+
 } // namespace dsph::io::hdf5

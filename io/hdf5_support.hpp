@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace dsph::io::hdf5 {
 
@@ -68,5 +69,10 @@ private:
 
 // A fixed-length, NUL-padded string type of `size` bytes (at least 1).
 Handle string_type(std::size_t size, const Calls& calls);
+
+// The attribute `columns` of `object` (a file or a dataset): a 1-D array of fixed-length,
+// NUL-padded strings, the names in order.
+void write_columns_attribute(hid_t object, const std::vector<std::string>& columns,
+                             const Calls& calls);
 
 } // namespace dsph::io::hdf5

@@ -19,6 +19,7 @@ constexpr hsize_t chunk_rows = 256;
 using hdf5::Calls;
 using hdf5::Handle;
 using hdf5::string_type;
+using hdf5::write_columns_attribute;
 
 // No file lock, so that a reader in another process (which takes a shared lock) is not
 // shut out for the whole run; the HDF5 library default is an exclusive lock while open.
@@ -42,25 +43,6 @@ void check_columns(const std::vector<std::string>& columns, const std::string& p
     if (!seen.insert(name).second)
       throw std::invalid_argument(prefix + "column '" + name + "' appears twice");
   }
-}
-
-void write_columns_attribute(hid_t file, const std::vector<std::string>& columns,
-                             const Calls& calls) {
-  std::size_t width = 1;
-  for (const std::string& name : columns)
-    width = std::max(width, name.size());
-  std::string names(width * columns.size(), '\0');
-  for (std::size_t k = 0; k < columns.size(); ++k)
-    names.replace(k * width, columns[k].size(), columns[k]);
-  const Handle type = string_type(width, calls);
-  const hsize_t count = columns.size();
-  const Handle space(calls.id(H5Screate_simple(1, &count, nullptr), "creating a dataspace"),
-                     H5Sclose);
-  const Handle attribute(
-      calls.id(H5Acreate2(file, "columns", type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
-               "creating attribute columns"),
-      H5Aclose);
-  calls.status(H5Awrite(attribute.get(), type.get(), names.data()), "writing attribute columns");
 }
 
 // The file with its columns and the initial rows, written at `file_name`.

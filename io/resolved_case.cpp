@@ -64,7 +64,7 @@ std::string resolved_case_text(const toml::table& table, const Case& c, const st
   for (const KeySpec& k : case_schema()) {
     const std::string path = k.path;
     if (path == "fluid.Re" || path == "fluid.mach" || path == "resolution.D_over_dx" ||
-        path.rfind("body.", 0) == 0)
+        path.rfind("body.", 0) == 0 || path.rfind("probe.", 0) == 0)
       continue;
     const auto dot = path.find('.');
     if (path.substr(0, dot) != section) {
@@ -84,6 +84,9 @@ std::string resolved_case_text(const toml::table& table, const Case& c, const st
       value = shortest(c.time.png_every);
     else if (path == "time.checkpoint_every")
       value = shortest(c.time.checkpoint_every);
+    else if (path == "analysis.window")
+      value =
+          "[" + shortest(c.analysis.window_start) + ", " + shortest(c.analysis.window_end) + "]";
     else if (path == "trackers.spacing" && c.trackers.enabled())
       value = shortest(c.trackers.spacing);
     else if (const toml::node* node = table.at_path(path).node())
@@ -93,6 +96,17 @@ std::string resolved_case_text(const toml::table& table, const Case& c, const st
     else
       write_key(out, k, path.substr(dot + 1), value);
   }
+  if (const toml::array* probes = table["probe"].as_array())
+    for (const toml::node& p : *probes) {
+      out << "\n[[probe]]\n";
+      for (const KeySpec& k : case_schema()) {
+        const std::string path = k.path;
+        if (path.rfind("probe.", 0) != 0)
+          continue;
+        if (const toml::node* n = p.as_table()->at_path(path.substr(6)).node())
+          write_key(out, k, path.substr(6), format_value(*n));
+      }
+    }
   const toml::array* bodies = table["body"].as_array();
   for (std::size_t b = 0; b < c.bodies.size(); ++b) {
     const toml::table& body = *(*bodies)[b].as_table();

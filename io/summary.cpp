@@ -4,10 +4,48 @@
 #include "atomic_file.hpp"
 #include "version.hpp"
 
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
 namespace dsph::io {
+
+namespace {
+
+nlohmann::ordered_json statistics_json(const SeriesStatistics& s) {
+  return {{"mean", s.mean}, {"rms", s.rms}};
+}
+
+// NaN (no frequency) as null.
+nlohmann::ordered_json number_or_null(double v) {
+  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+}
+
+nlohmann::ordered_json force_statistics_json(const ForceStatistics& f) {
+  nlohmann::ordered_json j;
+  j["window_s"] = {f.t0, f.t1};
+  j["samples"] = f.samples;
+  j["frequency_resolution_Hz"] = f.frequency_resolution;
+  j["strouhal_resolution"] = f.strouhal_resolution;
+  nlohmann::ordered_json bodies = nlohmann::ordered_json::object();
+  for (const BodyForceStatistics& b : f.bodies)
+    bodies[b.body] = {{"Cd", statistics_json(b.Cd)},
+                      {"Cd_p", statistics_json(b.Cd_p)},
+                      {"Cd_v", statistics_json(b.Cd_v)},
+                      {"Cl", statistics_json(b.Cl)},
+                      {"Cl_frequency_Hz", number_or_null(b.frequency)},
+                      {"strouhal", number_or_null(b.strouhal)}};
+  j["bodies"] = bodies;
+  return j;
+}
+
+} // namespace
+
+void write_analysis(const std::filesystem::path& path, const ForceStatistics& f) {
+  nlohmann::ordered_json j;
+  j["force_statistics"] = force_statistics_json(f);
+  write_file_atomically(path.string(), j.dump(2) + "\n");
+}
 
 void write_summary(const std::filesystem::path& path, const RunSummary& s) {
   nlohmann::ordered_json j;
@@ -45,6 +83,8 @@ void write_summary(const std::filesystem::path& path, const RunSummary& s) {
     j["restarted_from_step"] = s.restarted_from_step;
   if (!s.last_checkpoint.empty())
     j["last_checkpoint"] = s.last_checkpoint;
+  if (s.force_statistics)
+    j["force_statistics"] = force_statistics_json(*s.force_statistics);
   j["threads"] = s.threads;
   if (!s.message.empty())
     j["message"] = s.message;

@@ -2,7 +2,10 @@
 // closing figures), written atomically at the end of a run.
 #pragma once
 
+#include "force_statistics.hpp"
+
 #include <filesystem>
+#include <optional>
 #include <string>
 
 namespace dsph::io {
@@ -45,9 +48,14 @@ struct RunSummary {
   std::string last_checkpoint;       // empty: none written
   int threads = 1;
   std::string message;
+  // Over [analysis] window, when the run has bodies and samples enough in it.
+  std::optional<ForceStatistics> force_statistics;
 };
 
 void write_summary(const std::filesystem::path& path, const RunSummary& s);
+// analysis.json of `deltasph analyse`: {"force_statistics": ...}, the object written the
+// same way as in summary.json, so that the two can be compared text for text.
+void write_analysis(const std::filesystem::path& path, const ForceStatistics& f);
 // The "status" a summary.json states; empty if the file is missing or unreadable.
 std::string read_summary_status(const std::filesystem::path& path);
 

@@ -7,6 +7,7 @@ add_library(deltasph_core
   density_gradient.cpp
   fluid_fields.cpp
   fluid_rhs.cpp
+  force_statistics.cpp
   ghost_extension.cpp
   ghost_particles.cpp
   initial_conditions.cpp
@@ -14,6 +15,7 @@ add_library(deltasph_core
   neighbour_grid.cpp
   neighbour_loop.cpp
   parallel.cpp
+  probes.cpp
   runge_kutta.cpp
   simulation.cpp
   solid.cpp

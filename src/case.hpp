@@ -73,6 +73,12 @@ struct Case {
     std::vector<std::string> fields = {"trackers", "vorticity"}; // trackers, vorticity, pressure
   } render;
 
+  // The window of the force statistics (force_statistics.hpp) [s]; the loader's
+  // default is the last half of the run, [end / 2, end].
+  struct Analysis {
+    double window_start = 0.0, window_end = 0.0;
+  } analysis;
+
   struct Initial {
     InitialFlow flow = InitialFlow::rest;
     Vec velocity = Vec::Zero(); // uniform velocity added to the flow [m/s]
@@ -83,6 +89,16 @@ struct Case {
     MotionLaw motion;
   };
   std::vector<Body> bodies;
+
+  // [[probe]]: fixed points where the flow is read (probes.hpp), every `every` seconds
+  // (0: at every ledger sample).
+  struct Probe {
+    std::string name;
+    std::vector<Vec> points; // one, or a line's points from its first end [m]
+    bool line = false;
+    double every = 0.0; // [s]
+  };
+  std::vector<Probe> probes;
 
   double h() const { return resolution.h_over_dx * resolution.dx; }
 };

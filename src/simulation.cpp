@@ -167,6 +167,21 @@ const OutputFields& Simulation::output_fields() {
   return output_;
 }
 
+std::vector<ProbeValues> Simulation::probe(const std::vector<Vec>& points) {
+  const OutputFields& out = output_fields();
+  const StateView<const double> y = state();
+  const ProbeFields f{{fields_.position[0].data(), fields_.position[1].data()}, // wrapped
+                      {y.u[0], y.u[1]},
+                      fields_.pressure.data(),
+                      fields_.volume.data(),
+                      out.vorticity.data()};
+  std::vector<ProbeValues> values;
+  values.reserve(points.size());
+  for (const Vec& x : points)
+    values.push_back(shepard_probe(x, scheme_.kernel, grid_, f));
+  return values;
+}
+
 SimulationSnapshot Simulation::snapshot() const {
   SimulationSnapshot s;
   s.t = t_;

@@ -10,6 +10,7 @@
 #include "ledger.hpp"
 #include "neighbour_grid.hpp"
 #include "neighbour_loop.hpp"
+#include "probes.hpp"
 #include "runge_kutta.hpp"
 #include "scheme.hpp"
 #include "solid.hpp"
@@ -123,6 +124,9 @@ public:
   // Vorticity and neighbour counts at the current state (one extra evaluation of the
   // stage, then one pass); the fields and ghosts are then those of the current state.
   const OutputFields& output_fields();
+  // The flow at the points (probes.hpp) at the current state: u, v, p and the vorticity
+  // by Shepard interpolation over the fluid, after output_fields().
+  std::vector<ProbeValues> probe(const std::vector<Vec>& points);
   const FluidFields& fluid_fields() const { return fields_; }
 
   // Bytes held by the simulation's particle arrays (state, RK4 buffers, fields, grid).

@@ -16,13 +16,14 @@ add_executable(core_tests
   test_ghost_extension.cpp
   test_ghost_neumann.cpp
   test_ghost_density.cpp
-  test_body_clearance.cpp)
+  test_body_clearance.cpp
+  test_force_statistics.cpp)
 target_link_libraries(core_tests PRIVATE deltasph_core Catch2::Catch2)
 catch_discover_tests(core_tests TEST_PREFIX "core: ")
 
 # Physics verification against analytic solutions: slower, not built under the sanitizers.
 if(NOT DELTASPH_SANITIZE)
-  add_executable(physics_tests main.cpp test_taylor_green.cpp)
+  add_executable(physics_tests main.cpp test_taylor_green.cpp test_probes.cpp)
   target_link_libraries(physics_tests PRIVATE deltasph_core Catch2::Catch2)
   # The long runs use both cores (OpenMP); two of them side by side under ctest -j2 spin
   # against each other, so each takes the whole machine.

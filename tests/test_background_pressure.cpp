@@ -115,7 +115,8 @@ TEST_CASE("A cylinder 0.1 D above the floor, at the resolution where that is 2h,
   io::LoadedCase loaded = without_background_pressure(
       "cylinder.toml",
       {"resolution.D_over_dx=40", "time.end=1.5", "domain.box=[[0.0, 0.0], [4.0, 2.5]]",
-       "trackers.region=[[0.5, 0.2], [3.5, 2.3]]", "body[0].center=[1.5, 0.6]"});
+       "trackers.region=[[0.5, 0.2], [3.5, 2.3]]", "body[0].center=[1.5, 0.6]",
+       "probe[0].point=[3.0, 1.5]", "probe[1].line=[[3.5, 0.1], [3.5, 2.4]]"});
   Case& c = loaded.data;
   c.fluid.p_background = default_for(c).value;
   const geometry::Scene scene = geometry::build_scene(c);

@@ -9,6 +9,7 @@
 // build measures +13.1 % at 1/100). At h/dx = 3, the value of the
 // shipped case, the decay rate over [0, 1] is +46 % at 1/50 and +2 % at 1/100.
 #include "initial_conditions.hpp"
+#include "periodic_box.hpp"
 #include "simulation.hpp"
 
 #include <catch2/catch.hpp>
@@ -21,15 +22,7 @@ using namespace dsph;
 namespace {
 
 Case taylor_green(int n, double h_over_dx) {
-  Case c;
-  c.domain = Domain{{0.0, 0.0}, {1.0, 1.0}, {true, true}};
-  c.resolution.dx = 1.0 / n;
-  c.resolution.h_over_dx = h_over_dx;
-  c.fluid.nu = 0.01; // Re = 100 with U = L = 1
-  c.fluid.c0 = 10.0;
-  c.time.end = 1.0;
-  c.initial.flow = InitialFlow::taylor_green;
-  return c;
+  return test::taylor_green_box(n, h_over_dx);
 }
 
 // Least-squares slope of -ln(E_K / E_K0) against t over the whole run.

@@ -1,6 +1,7 @@
 # The `deltasph` command.
 add_executable(deltasph main.cpp cli.cpp progress.cpp run_command.cpp check_command.cpp
-                        convergence_command.cpp flow_defaults.cpp output_frames.cpp pictures.cpp
+                        convergence_command.cpp analyse_command.cpp flow_defaults.cpp force_report.cpp
+                        output_frames.cpp probe_sampler.cpp pictures.cpp
                         run_checkpoint.cpp penetration_record.cpp signals.cpp)
 # The ledger's plots on their own, so that tests/render can read their pixels back.
 add_library(deltasph_ledger_plots STATIC ledger_plots.cpp)

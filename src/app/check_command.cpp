@@ -2,6 +2,7 @@
 // would hold and cost.
 #include "commands.hpp"
 #include "flow_defaults.hpp"
+#include "probes.hpp"
 
 #include "body_clearance.hpp"
 #include "case_file.hpp"
@@ -33,6 +34,7 @@ int check_command(const Options& options) {
   const TimeStep ts = choose_time_step(c);
   check_motion_clearance(geometry::make_solids(c, scene), c.domain, kernel_clearance(c), ts.dt,
                          ts.steps);
+  check_probes(c, geometry::make_solids(c, scene));
   std::size_t ghosts = 0;
   for (const geometry::Solid& s : scene.solids)
     ghosts += s.ghost_count();
@@ -61,6 +63,12 @@ int check_command(const Options& options) {
     std::printf("  trackers: %zu (spacing %.4g m, %d bands)\n",
                 seed_trackers(c, geometry::make_solids(c, scene)).size(), c.trackers.spacing,
                 c.trackers.bands);
+  if (!c.probes.empty()) {
+    std::size_t points = 0;
+    for (const Case::Probe& p : c.probes)
+      points += p.points.size();
+    std::printf("  probes: %zu (%zu points)\n", c.probes.size(), points);
+  }
   std::printf("  steps: %ld to t = %.6g s\n", ts.steps, c.time.end);
   std::printf("  cost: %.3g particle-stage updates, about %.0f s on 2 cores\n", updates,
               updates / reference_updates_per_s);

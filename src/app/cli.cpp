@@ -15,6 +15,7 @@ Usage:
   deltasph check CASE.toml [--out DIR] [--set KEY=VALUE]...
   deltasph convergence CASE.toml --resolutions 20,40,80 [--out DIR] [--set ...]
                        [--reuse]
+  deltasph analyse RUN_DIR [--window T0,T1]
   deltasph --help | --version
 
 Commands:
@@ -23,8 +24,12 @@ Commands:
           4 minutes on 2 cores). Writes into DIR (default out/<case name>):
           case.toml (resolved, units stated), ledger.csv and ledger.h5,
           forces.csv, particles.pvd, body.pvd and trackers.pvd for ParaView,
-          png/ (trackers, fields, powers.png, energy.png), checkpoints/*.h5
-          and summary.json.
+          png/ (trackers, fields, powers.png, energy.png, forces.png,
+          probes.png), probes.csv and probes.h5 (with [[probe]]s),
+          checkpoints/*.h5 and summary.json, which holds, like the end of
+          the printout, the force statistics over [analysis] window (mean
+          and rms of Cd, Cd_p, Cd_v, Cl; Cl's frequency and the Strouhal
+          number).
   check   validate the case, print particle counts, the time step and an
           estimate of the run's cost, and exit; with --out, also write the
           initial scene (particles.pvd with fluid and ghosts, their mirror
@@ -38,6 +43,10 @@ Commands:
           With --reuse, a resolution whose folder holds a finished run of the
           same resolved case (case.toml byte for byte) is read back from its
           ledger.csv instead of run again.
+  analyse read a finished (or running) run's folder back: print the force
+          statistics over the case's window, or --window T0,T1 (in seconds),
+          write RUN_DIR/analysis.json and redraw RUN_DIR/png/forces.png,
+          without running anything.
 
 Options:
   --out DIR          output folder
@@ -46,6 +55,7 @@ Options:
   --threads N        OpenMP threads (default: all cores); results are bitwise
                      the same for any N
   --reuse            convergence: keep the finished runs already in DIR
+  --window T0,T1     analyse: the window of the statistics [s]
   --restart FILE     continue the run saved in the checkpoint FILE, bit for bit
                      as if it had not stopped; the case is the checkpoint's own
                      (a CASE given must be the same case) and DIR defaults to the
@@ -107,6 +117,23 @@ Options parse_command_line(int argc, char** argv) {
         o.resolutions.push_back(r);
         start = comma + 1;
       }
+    } else if (a == "--window") {
+      const std::string v = value(a);
+      const std::size_t comma = v.find(',');
+      double t0 = 0, t1 = 0;
+      std::size_t used0 = 0, used1 = 0;
+      try {
+        if (comma != std::string::npos) {
+          t0 = std::stod(v.substr(0, comma), &used0);
+          t1 = std::stod(v.substr(comma + 1), &used1);
+        }
+      } catch (const std::exception&) {
+        used0 = 0;
+      }
+      if (comma == std::string::npos || used0 != comma || used1 != v.size() - comma - 1 ||
+          !(t0 >= 0.0 && t1 > t0))
+        throw std::invalid_argument("--window needs T0,T1 with 0 <= T0 < T1, got '" + v + "'");
+      o.window = std::make_pair(t0, t1);
     } else if (a == "--threads") {
       const std::string v = value(a);
       try {
@@ -120,8 +147,9 @@ Options parse_command_line(int argc, char** argv) {
     } else if (!a.empty() && a[0] == '-') {
       throw std::invalid_argument("unknown option " + a + " (try deltasph --help)");
     } else if (o.command.empty()) {
-      if (a != "run" && a != "check" && a != "convergence")
-        throw std::invalid_argument("unknown command '" + a + "' (known: run, check, convergence)");
+      if (a != "run" && a != "check" && a != "convergence" && a != "analyse")
+        throw std::invalid_argument("unknown command '" + a +
+                                    "' (known: run, check, convergence, analyse)");
       o.command = a;
     } else if (!o.case_path) {
       o.case_path = a;
@@ -133,6 +161,10 @@ Options parse_command_line(int argc, char** argv) {
     throw std::invalid_argument("no command given (try deltasph --help)");
   if ((o.command == "check" || o.command == "convergence") && !o.case_path)
     throw std::invalid_argument(o.command + " needs a CASE.toml");
+  if (o.command == "analyse" && !o.case_path)
+    throw std::invalid_argument("analyse needs a RUN_DIR");
+  if (o.window && o.command != "analyse")
+    throw std::invalid_argument("--window goes with the analyse command");
   if (o.restart && o.command != "run")
     throw std::invalid_argument("--restart goes with the run command");
   if (o.reuse && o.command != "convergence")

@@ -3,6 +3,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace dsph::app {
@@ -16,6 +17,8 @@ struct Options {
   std::vector<double> resolutions;    // convergence: D/dx values
   bool reuse = false;                 // convergence: read back finished runs of the same case
   std::optional<std::string> restart; // run: the checkpoint to continue from
+  // analyse: the window [t0, t1] of the force statistics (default the case's).
+  std::optional<std::pair<double, double>> window;
 };
 
 // Throws std::invalid_argument with a message for a bad command line.

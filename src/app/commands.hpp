@@ -14,6 +14,7 @@ namespace dsph::app {
 int run_command(const Options& options);
 int check_command(const Options& options);
 int convergence_command(const Options& options);
+int analyse_command(const Options& options);
 
 // One run of a loaded case into `out`: the exit status and the ledger's rows.
 struct RunOutcome {

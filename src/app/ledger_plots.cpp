@@ -31,6 +31,18 @@ std::vector<double> change(const LedgerHistory& ledger, const std::string& name)
   return v;
 }
 
+// png_dir/file: the series against tU/D, at the case's picture width; nothing if none.
+void draw_chart(const Case& c, const std::filesystem::path& png_dir, const std::string& file,
+                const std::string& title, const std::string& y_title,
+                const std::vector<render::Series>& lines) {
+  if (lines.empty())
+    return;
+  std::filesystem::create_directories(png_dir);
+  const int w = c.render.width, h = std::max(c.render.height, c.render.width / 2);
+  render::render_chart_png((png_dir / file).string(), c.name + ": " + title, "t U/D [-]", y_title,
+                           lines, w, h);
+}
+
 } // namespace
 
 void draw_ledger_plots(const Case& c, const LedgerHistory& ledger,
@@ -52,6 +64,60 @@ void draw_ledger_plots(const Case& c, const LedgerHistory& ledger,
       series("W_bf", t, ledger.column("W_bf")), series("W_s", t, ledger.column("W_s"))};
   render::render_chart_png((png_dir / "energy.png").string(), c.name + ": energy", "t U/D [-]",
                            "energy [J/m]", energy, w, h);
+}
+
+void draw_force_plot(const Case& c, const LedgerHistory& forces,
+                     const std::filesystem::path& png_dir) {
+  if (!c.render.enabled || forces.rows.size() < 2)
+    return;
+  const std::vector<double> t = scaled_time(c, forces);
+  std::vector<render::Series> coefficients;
+  for (const std::string& column : forces.columns) {
+    const std::size_t colon = column.rfind(":Cd_p");
+    if (colon == std::string::npos || colon + 5 != column.size())
+      continue;
+    const std::string body = column.substr(0, colon);
+    const std::vector<double> cd_p = forces.column(body + ":Cd_p");
+    const std::vector<double> cd_v = forces.column(body + ":Cd_v");
+    std::vector<double> cd = cd_p, cl = forces.column(body + ":Cl_p");
+    const std::vector<double> cl_v = forces.column(body + ":Cl_v");
+    for (std::size_t k = 0; k < cd.size(); ++k) {
+      cd[k] += cd_v[k];
+      cl[k] += cl_v[k];
+    }
+    coefficients.push_back(series(body + ": Cd_p", t, cd_p));
+    coefficients.push_back(series(body + ": Cd_v", t, cd_v));
+    coefficients.push_back(series(body + ": Cd", t, cd));
+    coefficients.push_back(series(body + ": Cl", t, cl));
+  }
+  draw_chart(c, png_dir, "forces.png", "force coefficients", "coefficient [-]", coefficients);
+}
+
+void draw_probe_plot(const Case& c, const LedgerHistory& probes,
+                     const std::filesystem::path& png_dir) {
+  if (!c.render.enabled || probes.rows.empty())
+    return;
+  // Columns of io::probe_columns(): t, probe, point, x, y, u, v, p, omega.
+  std::vector<render::Series> lines;
+  for (std::size_t k = 0; k < c.probes.size(); ++k) {
+    if (c.probes[k].line)
+      continue;
+    std::vector<double> t, u, v, p;
+    for (const std::vector<double>& row : probes.rows)
+      if (static_cast<std::size_t>(row[1]) == k) {
+        t.push_back(row[0] * c.reference.U / c.reference.L);
+        u.push_back(row[5]);
+        v.push_back(row[6]);
+        p.push_back(row[7] - c.fluid.p_background);
+      }
+    if (t.size() < 2)
+      continue;
+    const std::string& name = c.probes[k].name;
+    lines.push_back(series(name + ": u [m/s]", t, u));
+    lines.push_back(series(name + ": v [m/s]", t, v));
+    lines.push_back(series(name + ": p - p_b [Pa]", t, p));
+  }
+  draw_chart(c, png_dir, "probes.png", "probes", "u, v [m/s]; p - p_b [Pa]", lines);
 }
 
 void draw_convergence_plot(const Case& c, const std::vector<ResolvedRun>& runs,

@@ -16,6 +16,16 @@ namespace dsph::app {
 void draw_ledger_plots(const Case& c, const LedgerHistory& ledger,
                        const std::filesystem::path& png_dir);
 
+// png/forces.png: per body Cd_p, Cd_v, Cd and Cl (forces.csv's columns) against tU/D.
+// Nothing if rendering is off, there are fewer than two rows or no body.
+void draw_force_plot(const Case& c, const LedgerHistory& forces,
+                     const std::filesystem::path& png_dir);
+
+// png/probes.png: u, v and p - p_b of each point probe against tU/D (line probes are in
+// probes.csv). Nothing if rendering is off or no point probe has two samples.
+void draw_probe_plot(const Case& c, const LedgerHistory& probes,
+                     const std::filesystem::path& png_dir);
+
 // One run of a convergence study: its D/dx and its ledger.
 struct ResolvedRun {
   double D_over_dx = 0.0;

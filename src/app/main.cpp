@@ -31,6 +31,8 @@ int main(int argc, char** argv) {
       return check_command(options);
     if (options.command == "convergence")
       return convergence_command(options);
+    if (options.command == "analyse")
+      return analyse_command(options);
     return run_command(options);
   } catch (const dsph::InputError& e) {
     std::fprintf(stderr, "deltasph: %s\n", e.what());

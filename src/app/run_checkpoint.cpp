@@ -102,6 +102,8 @@ void write_run_checkpoint(const std::filesystem::path& path, const std::string& 
   r.integers["stages_evaluated"] = s.stages_evaluated;
   put_table(r, "ledger", run.ledger);
   put_table(r, "forces", run.forces);
+  if (!run.probes.columns.empty())
+    put_table(r, "probes", run.probes);
   put_interval(r, "vtu", run.vtu);
   put_interval(r, "png", run.png);
   put_interval(r, "checkpoint", run.checkpoint);
@@ -149,6 +151,8 @@ RunCheckpoint read_run_checkpoint(const std::filesystem::path& path) {
   RunRecord& run = c.run;
   run.ledger = get_table(r, "ledger", path);
   run.forces = get_table(r, "forces", path);
+  if (r.texts.count("probes_column_names"))
+    run.probes = get_table(r, "probes", path);
   get_interval(r, "vtu", run.vtu, path);
   get_interval(r, "png", run.png, path);
   get_interval(r, "checkpoint", run.checkpoint, path);

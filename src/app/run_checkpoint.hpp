@@ -19,6 +19,7 @@ struct RunRecord {
   RunRecord(double vtu_every, double png_every, double checkpoint_every, double dt)
       : vtu(vtu_every, dt), png(png_every, dt), checkpoint(checkpoint_every, dt, 1) {}
   LedgerHistory ledger, forces;
+  LedgerHistory probes; // with [[probe]]s: rows of io::probe_columns()
   Interval vtu, png, checkpoint;
   long pictures = 0; // PNG frames drawn
   std::size_t particle_frames = 0, body_frames = 0, tracker_frames = 0;

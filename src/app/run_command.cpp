@@ -3,6 +3,10 @@
 // checkpoints and the summary.
 #include "commands.hpp"
 #include "flow_defaults.hpp"
+#include "force_report.hpp"
+#include "probe_output.hpp"
+#include "probe_sampler.hpp"
+#include "probes.hpp"
 
 #include "atomic_file.hpp"
 #include "body_clearance.hpp"
@@ -119,11 +123,14 @@ RunOutcome run_case(const io::LoadedCase& loaded, const std::filesystem::path& o
   const TimeStep steps = choose_time_step(c);
   check_motion_clearance(solids, c.domain, kernel_clearance(c), steps.dt,
                          steps.steps); // and the bodies' paths
+  check_probes(c, solids);
   Simulation sim(c, initial_particles(c, scene.fluid), std::move(solids));
   const TimeStep& ts = sim.time_step();
   RunRecord record(c.time.vtu_every, c.time.png_every, c.time.checkpoint_every, ts.dt);
   record.ledger.columns = ledger_columns(sim.solid_names());
   record.forces.columns = force_columns(sim);
+  if (!c.probes.empty())
+    record.probes.columns = io::probe_columns();
   if (restart) {
     const RunCheckpoint& cp = restart->checkpoint;
     try {
@@ -132,7 +139,8 @@ RunOutcome run_case(const io::LoadedCase& loaded, const std::filesystem::path& o
       throw InputError(restart->file.string() + ": " + e.what());
     }
     if (cp.run.ledger.columns != record.ledger.columns ||
-        cp.run.forces.columns != record.forces.columns)
+        cp.run.forces.columns != record.forces.columns ||
+        cp.run.probes.columns != record.probes.columns)
       throw InputError(restart->file.string() + ": its ledger columns are not this case's");
     const Interval vtu = record.vtu, png = record.png, checkpoint = record.checkpoint;
     record = cp.run;
@@ -184,6 +192,12 @@ RunOutcome run_case(const io::LoadedCase& loaded, const std::filesystem::path& o
     if (trackers)
       trackers->resume(record.tracker_frames);
   }
+
+  ProbeSampler probes(c, record.probes);
+  std::vector<std::string> probe_names;
+  for (const Case::Probe& p : c.probes)
+    probe_names.push_back(p.name);
+  auto write_probes = [&] { io::write_probe_files(out, probe_names, record.probes.rows); };
 
   io::RunSummary summary;
   summary.case_name = c.name;
@@ -239,6 +253,7 @@ RunOutcome run_case(const io::LoadedCase& loaded, const std::filesystem::path& o
     record.checkpoint.done(sim.time());
     ledger_csv.flush();
     forces_csv.flush();
+    write_probes();
     last_checkpoint = checkpoint_path(out, sim.step_index());
     write_run_checkpoint(last_checkpoint, loaded.resolved_toml, sim, record);
     summary.output_times.checkpoints_s += clock.lap();
@@ -264,6 +279,7 @@ RunOutcome run_case(const io::LoadedCase& loaded, const std::filesystem::path& o
     write_outputs(false);
     while (sim.step_index() < ts.steps && InterruptGuard::received() == 0) {
       const bool sample = sim.step_index() % c.time.ledger_every_steps == 0;
+      probes.sample(sim, sample, false, record.probes); // at the state the ledger row is of
       sim.step(sample);
       if (sample)
         record_row(sim.sampled_row());
@@ -287,6 +303,7 @@ RunOutcome run_case(const io::LoadedCase& loaded, const std::filesystem::path& o
     } else {
       const LedgerRow last = sim.current_row();
       record_row(last);
+      probes.sample(sim, true, true, record.probes);
       write_outputs(true);
       if (record.checkpoint.due_at_end(sim.time()))
         save_checkpoint();
@@ -305,8 +322,12 @@ RunOutcome run_case(const io::LoadedCase& loaded, const std::filesystem::path& o
   }
   ledger_csv.flush();
   forces_csv.flush();
+  write_probes();
   PhaseClock plots_clock;
   draw_ledger_plots(c, record.ledger, out / "png");
+  draw_probe_plot(c, record.probes, out / "png");
+  summary.force_statistics =
+      report_forces(c, record.forces, c.analysis.window_start, c.analysis.window_end, out);
   summary.output_times.plots_s = plots_clock.lap();
   summary.steps = sim.step_index();
   summary.end_time = sim.time();

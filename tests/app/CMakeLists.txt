@@ -38,6 +38,9 @@ set(cases ${PROJECT_SOURCE_DIR}/cases)
 expect_status("check builds a polygon body and the walls" 0 "solid wing .* body nodes.*solid walls" ${app} check ${cases}/naca0012.toml)
 expect_status("check builds an STL body" 0 "solid prism .* ghosts" ${app} check ${cases}/square_prism.toml)
 expect_status("a self-intersecting polygon exits 1 naming the file" 1 "bowtie.poly.*intersect" ${app} check ${CMAKE_CURRENT_SOURCE_DIR}/data/bowtie.toml)
+expect_status("a probe inside a body exits 1 naming the probe, the point and the body" 1
+              "probe 'cut': its point 1 of 5, [(]1.5, 1.5[)] m, lies inside body 'cylinder'"
+              ${app} check ${CMAKE_CURRENT_SOURCE_DIR}/data/probe_in_body.toml)
 expect_status("a body outside the tank exits 1" 1 "not inside the tank" ${app} check ${cases}/square_prism.toml --set body[0].center=[0.2,2])
 # A motion that carries the body into the wall before time.end: the cylinder's front
 # comes within 2h = 0.2 of x = 22 after tU/D = 19.8 (after the ramp its centre is at
@@ -79,6 +82,24 @@ add_test(NAME "app: convergence --reuse keeps finished runs of the same case and
                         \"$0\" convergence \"$1\" --resolutions 8,10 --set time.end=0.2 --out \"$2\" --reuse 2> \"$2/rerun.log\" &&
                         ! grep -q 'reusing' \"$2/rerun.log\""
                  ${app} ${cases}/cylinder.toml ${work}/convergence_reuse)
+
+# The force statistics: a run prints them and puts them in summary.json; analyse reads
+# the run's case.toml and forces.csv back and gives the same figures, text for text (the
+# JSON blocks compared without their trailing commas), and redraws png/forces.png;
+# --window picks another window.
+add_test(NAME "app: analyse reproduces the run's force statistics exactly"
+         COMMAND sh -c "rm -rf \"$2\" && \"$0\" run \"$1\" --set resolution.D_over_dx=8 --set time.end=3 --set time.vtu_every=0 --set time.png_every=0 --out \"$2\" > \"$2.run.txt\" &&
+                        rm \"$2/png/forces.png\" && \"$0\" analyse \"$2\" > \"$2.analyse.txt\" &&
+                        grep -q 'forces over t in .1.5' \"$2.run.txt\" && cmp \"$2.run.txt\" \"$2.analyse.txt\" &&
+                        sed -n '/\"force_statistics\"/,/^  }/p' \"$2/summary.json\" | sed 's/,$//' > \"$2.s\" &&
+                        sed -n '/\"force_statistics\"/,/^  }/p' \"$2/analysis.json\" | sed 's/,$//' > \"$2.a\" &&
+                        grep -q Cl_frequency_Hz \"$2.s\" && cmp \"$2.s\" \"$2.a\" && test -s \"$2/png/forces.png\" &&
+                        \"$0\" analyse \"$2\" --window 0.5,2.5 | grep -q 'forces over t in .0[.][5-9][0-9]*, 2[.]'"
+                 ${app} ${cases}/cylinder.toml ${work}/analyse)
+expect_status("analyse of a folder that is not a run exits 1" 1 "nope: not a run folder"
+              ${app} analyse ${work}/nope)
+expect_status("analyse with a reversed window exits 1" 1 "--window needs T0,T1 with 0 <= T0 < T1, got '3,1'"
+              ${app} analyse ${work}/analyse --window 3,1)
 
 # A run writes particles.pvd and body.pvd listing every .vtu it wrote, at time.vtu_every.
 add_test(NAME "app: run writes ParaView series of particles and bodies"

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Checkpoints and restarts end to end: a run continued from a mid-run checkpoint, and a
 # run stopped by SIGTERM then continued, both give the files of an uninterrupted run bit
-# for bit (ledger.csv, forces.csv, ledger.h5, the .pvd series, every .vtu frame, every
-# PNG picture and summary.json's counters); damaged checkpoints and checkpoints of
+# for bit (ledger.csv, forces.csv, ledger.h5, probes.csv, probes.h5, the .pvd series,
+# every .vtu frame, every PNG picture and summary.json's counters); damaged checkpoints and checkpoints of
 # another case are refused with exit 1. The exit status decides: 0 passed, 1 failed.
 # Usage: restart.sh DELTASPH CASE.toml WORK_DIR
 # shellcheck source=common.sh
@@ -60,7 +60,7 @@ dump_ledger_h5() { # DIR OUT: the whole of DIR/ledger.h5 as text in OUT, less th
 
 same_outputs() { # the files of two run folders agree byte for byte
   local f d n
-  for f in ledger.csv forces.csv particles.pvd body.pvd trackers.pvd; do
+  for f in ledger.csv forces.csv probes.csv particles.pvd body.pvd trackers.pvd; do
     test -s "$1/$f" || fail "$1/$f is missing or empty"
     cmp "$1/$f" "$2/$f" || fail "$f differs between $1 and $2"
   done
@@ -75,6 +75,10 @@ same_outputs() { # the files of two run folders agree byte for byte
   dump_ledger_h5 "$1" "$work/a.txt"
   dump_ledger_h5 "$2" "$work/b.txt"
   cmp "$work/a.txt" "$work/b.txt" || fail "ledger.h5 differs between $1 and $2"
+  h5dump "$1/probes.h5" | tail -n +2 >"$work/a.probes" || fail "h5dump $1/probes.h5"
+  h5dump "$2/probes.h5" | tail -n +2 >"$work/b.probes" || fail "h5dump $2/probes.h5"
+  grep -q 'DATASET "above_path"' "$work/a.probes" || fail "no probe above_path in $1/probes.h5"
+  cmp "$work/a.probes" "$work/b.probes" || fail "probes.h5 differs between $1 and $2"
   summary_figures "$1/summary.json" >"$work/a.summary" || fail "$(cat "$work/a.summary")"
   summary_figures "$2/summary.json" >"$work/b.summary" || fail "$(cat "$work/b.summary")"
   diff "$work/a.summary" "$work/b.summary" || fail "summary.json differs between $1 and $2"

@@ -192,3 +192,44 @@ TEST_CASE("Tracker and interval keys: defaults, resolution and refusals") {
   refused(minimal, "at least 1", {"trackers.region=[[0.1, 0.1], [0.5, 0.5]]", "trackers.bands=0"});
   refused(minimal, "must not be negative", {"time.checkpoint_every=-1.0"});
 }
+
+TEST_CASE("Probes: points and lines from [[probe]] tables, and their refusals") {
+  const std::string probes = std::string(minimal) + R"(
+[[probe]]
+name = "wake"
+point = [0.5, 0.25]
+every = 0.1
+[[probe]]
+name = "section"
+line = [[0.0, 0.5], [1.0, 0.5]]
+points = 5
+)";
+  const LoadedCase c = load(probes);
+  REQUIRE(c.data.probes.size() == 2);
+  CHECK(c.data.probes[0].name == "wake");
+  CHECK_FALSE(c.data.probes[0].line);
+  CHECK(c.data.probes[0].points == std::vector<Vec>{Vec(0.5, 0.25)});
+  CHECK(c.data.probes[0].every == 0.1);
+  CHECK(c.data.probes[1].line);
+  REQUIRE(c.data.probes[1].points.size() == 5);
+  CHECK(c.data.probes[1].points[1] == Vec(0.25, 0.5));
+  CHECK(c.data.probes[1].every == 0.0); // default: at every ledger sample
+  // The resolved case holds them and reads back to the same probes.
+  const LoadedCase again = load(c.resolved_toml);
+  REQUIRE(again.data.probes.size() == 2);
+  CHECK(again.data.probes[1].points == c.data.probes[1].points);
+  CHECK(again.data.probes[0].every == 0.1);
+  auto with = [&](const std::string& probe) { return std::string(minimal) + probe; };
+  refused(with("[[probe]]\nname = \"a\"\n"), "either a point");
+  refused(with("[[probe]]\nname = \"a\"\npoint = [0.5, 0.5]\nline = [[0.0, 0.0], [1.0, 1.0]]\n"),
+          "either a point");
+  refused(with("[[probe]]\nname = \"a\"\nline = [[0.0, 0.0], [1.0, 1.0]]\n"),
+          "a line probe needs points = N");
+  refused(with("[[probe]]\nname = \"a\"\npoint = [1.5, 0.5]\n"), "lies outside the tank");
+  refused(with("[[probe]]\nname = \"a\"\npoint = [0.5, 0.5]\n[[probe]]\nname = \"a\"\n"
+               "point = [0.2, 0.5]\n"),
+          "a name of its own");
+  refused(with("[[probe]]\nname = \"a/b\"\npoint = [0.5, 0.5]\n"), "may not hold '/'");
+  refused(with("[[probe]]\nname = \"a\"\npoint = [0.5, 0.5]\nspeed = 1.0\n"), "unknown key");
+  refused(with("[probe]\nname = \"a\"\n"), "probes are given as [[probe]] tables");
+}

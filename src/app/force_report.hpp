@@ -1,0 +1,22 @@
+// The force statistics of a run (force_statistics.hpp) over a window: computed from the
+// rows of forces.csv, printed on stdout and drawn as png/forces.png. The run does it at
+// its end and `deltasph analyse` again from the files, with the same rows, so both give
+// the same figures.
+#pragma once
+
+#include "case.hpp"
+#include "force_statistics.hpp"
+#include "ledger_history.hpp"
+
+#include <filesystem>
+#include <optional>
+
+namespace dsph::app {
+
+// Nothing (and a line saying why) when the case has no body or the window holds fewer than
+// 4 rows. png/forces.png is drawn from all rows in either case.
+std::optional<ForceStatistics> report_forces(const Case& c, const LedgerHistory& forces,
+                                             double window_start, double window_end,
+                                             const std::filesystem::path& out);
+
+} // namespace dsph::app

@@ -1,0 +1,93 @@
+// Force statistics from forces.csv's columns: a synthetic history of known mean,
+// amplitude and frequency is read back, the frequency within the stated resolution.
+#include "force_statistics.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+using namespace dsph;
+
+namespace {
+
+const std::vector<std::string> columns = {"t",        "cyl:Fx_p", "cyl:Fy_p",
+                                          "cyl:Fx_v", "cyl:Fy_v", "cyl:Cd_p",
+                                          "cyl:Cd_v", "cyl:Cl_p", "cyl:Cl_v"};
+
+// Rows at t = k dt up to `end`: Cd_p = 1.2 + 0.05 sin(4 pi f t) (drag at twice the lift's
+// frequency, as behind a cylinder), Cd_v = 0.1, Cl_p + Cl_v = 0.3 + 0.5 sin(2 pi f t + 0.4).
+std::vector<std::vector<double>> history(double f, double dt, double end) {
+  std::vector<std::vector<double>> rows;
+  for (long k = 0; k * dt <= end + 1e-12; ++k) {
+    const double t = static_cast<double>(k) * dt;
+    const double cl = 0.3 + 0.5 * std::sin(2.0 * M_PI * f * t + 0.4);
+    rows.push_back(
+        {t, 0, 0, 0, 0, 1.2 + 0.05 * std::sin(4.0 * M_PI * f * t), 0.1, 0.8 * cl, 0.2 * cl});
+  }
+  return rows;
+}
+
+} // namespace
+
+TEST_CASE("Force statistics read back a synthetic lift's mean, amplitude and frequency") {
+  // f = 0.2 Hz over [10, 40] s: 6 whole periods, resolution 1/30 Hz. U = 0.5, L = 2.
+  const ForceStatistics s =
+      force_statistics(columns, history(0.2, 0.05, 50.0), 10.0, 40.0, 0.5, 2.0);
+  REQUIRE(s.bodies.size() == 1);
+  const BodyForceStatistics& b = s.bodies[0];
+  CHECK(b.body == "cyl");
+  CHECK(s.samples == 601);
+  CHECK(s.t0 == Approx(10.0));
+  CHECK(s.t1 == Approx(40.0));
+  CHECK(s.frequency_resolution == Approx(1.0 / 30.0));
+  CHECK(s.strouhal_resolution == Approx(4.0 / 30.0));
+  // One sample of 601 counted at both ends of the periods: 1/600 of the amplitude.
+  CHECK(b.Cl.mean == Approx(0.3).margin(1e-3));
+  CHECK(b.Cl.rms == Approx(0.5 / std::sqrt(2.0)).epsilon(2e-3));
+  CHECK(b.Cd_p.mean == Approx(1.2).margin(1e-4));
+  CHECK(b.Cd_v.mean == Approx(0.1).epsilon(1e-12));
+  CHECK(b.Cd_v.rms == Approx(0.0).margin(1e-12));
+  CHECK(b.Cd.mean == Approx(1.3).margin(1e-4));
+  CHECK(b.Cd.rms == Approx(0.05 / std::sqrt(2.0)).epsilon(2e-3));
+  INFO("frequency " << b.frequency << " Hz, resolution " << s.frequency_resolution);
+  CHECK(std::abs(b.frequency - 0.2) < 0.02 * s.frequency_resolution);
+  CHECK(b.strouhal == Approx(b.frequency * 2.0 / 0.5));
+}
+
+TEST_CASE("The lift's frequency is found off the grid, with an uneven last sample") {
+  // 0.2137 Hz over [5, 37.3] s, 6.9 periods: neither a whole number of periods nor a
+  // frequency on the grid of 1/T; the last row, at 37.3, is closer than dt to the one before.
+  std::vector<std::vector<double>> rows = history(0.2137, 0.04, 37.28);
+  std::vector<double> last = rows.back();
+  last[0] = 37.3;
+  last[7] = 0.8 * (0.3 + 0.5 * std::sin(2.0 * M_PI * 0.2137 * 37.3 + 0.4));
+  last[8] = last[7] / 4.0;
+  rows.push_back(last);
+  const ForceStatistics s = force_statistics(columns, rows, 5.0, 40.0, 1.0, 1.0);
+  const double f = s.bodies[0].frequency;
+  INFO("frequency " << f << " Hz, resolution " << s.frequency_resolution);
+  CHECK(std::abs(f - 0.2137) < 0.02 * s.frequency_resolution);
+}
+
+TEST_CASE("Of two tones in the lift the stronger is the dominant frequency") {
+  std::vector<std::vector<double>> rows;
+  for (int k = 0; k <= 2000; ++k) {
+    const double t = 0.02 * k;
+    const double cl = 0.2 * std::sin(2.0 * M_PI * 0.9 * t) + 0.6 * std::sin(2.0 * M_PI * 0.3 * t);
+    rows.push_back({t, 0, 0, 0, 0, 1.0, 0.0, cl, 0.0});
+  }
+  const ForceStatistics s = force_statistics(columns, rows, 0.0, 40.0, 1.0, 1.0);
+  CHECK(std::abs(s.bodies[0].frequency - 0.3) < 0.02 * s.frequency_resolution);
+}
+
+TEST_CASE("A lift that does not fluctuate has no frequency, and a short window is refused") {
+  std::vector<std::vector<double>> rows;
+  for (int k = 0; k <= 100; ++k)
+    rows.push_back({0.1 * k, 0, 0, 0, 0, 1.0, 0.1, 0.0, 0.0});
+  const ForceStatistics s = force_statistics(columns, rows, 0.0, 10.0, 1.0, 1.0);
+  CHECK(std::isnan(s.bodies[0].frequency));
+  CHECK(std::isnan(s.bodies[0].strouhal));
+  CHECK(s.bodies[0].Cl.rms == 0.0);
+  CHECK_THROWS_WITH(force_statistics(columns, rows, 2.05, 2.35, 1.0, 1.0),
+                    Catch::Contains("holds 3 force samples; the statistics need at least 4"));
+}
