@@ -101,6 +101,16 @@ expect_status("analyse of a folder that is not a run exits 1" 1 "nope: not a run
 expect_status("analyse with a reversed window exits 1" 1 "--window needs T0,T1 with 0 <= T0 < T1, got '3,1'"
               ${app} analyse ${work}/analyse --window 3,1)
 
+# Entry into a body is warned about once per episode, with where and when, and the
+# episodes are counted in summary.json: the coarse cylinder (D/dx = 8, the default p_b of
+# its flow) lets single particles in at its front (measured: at tU/D = 2.3, 3.9, 5.9).
+add_test(NAME "app: each entry episode is warned about once and counted in summary.json"
+         COMMAND sh -c "rm -rf \"$2\" && \"$0\" run \"$1\" --set resolution.D_over_dx=8 --set fluid.p_background=3.34375 --set time.end=6 --set time.vtu_every=0 --set time.png_every=0 --out \"$2\" 2> \"$2.log\" &&
+                        warned=$(grep -c 'fluid particles entered body .cylinder. by t = .* s, the deepest .* dx below its surface at' \"$2.log\") &&
+                        counted=$(tr -d ' \\n' < \"$2/summary.json\" | grep -o '\"entry_episodes\":[0-9]*' | cut -d: -f2) &&
+                        echo \"warned $warned, counted $counted\" && test \"$warned\" -ge 1 && test \"$warned\" -eq \"$counted\""
+                 ${app} ${cases}/cylinder.toml ${work}/entry)
+
 # A run writes particles.pvd and body.pvd listing every .vtu it wrote, at time.vtu_every.
 add_test(NAME "app: run writes ParaView series of particles and bodies"
          COMMAND sh -c "\"$0\" run \"$1\" --set resolution.D_over_dx=8 --set time.end=0.2 --set time.vtu_every=0.1 --out \"$2\" &&
