@@ -111,6 +111,15 @@ double relative_balance_residual(const Case& c) {
   return std::abs(row.balance_residual) / largest;
 }
 
+// The relative balance residual at cfl 1 over that at cfl 0.5 (16 for dt^4).
+double balance_ratio(Shifting shifting) {
+  const double coarse = relative_balance_residual(balance_case(shifting, 1.0));
+  const double fine = relative_balance_residual(balance_case(shifting, 0.5));
+  WARN("relative balance residual " << coarse << " at cfl 1, " << fine << " at cfl 0.5: ratio "
+                                    << coarse / fine);
+  return coarse / fine;
+}
+
 } // namespace
 
 TEST_CASE("Balance residual with delta_plus shifting falls like dt^4") {
@@ -121,19 +130,11 @@ TEST_CASE("Balance residual with delta_plus shifting falls like dt^4") {
   // both, particles cross the plane behind which a ghost is hidden from them (a split
   // ghost's dividing line, a tank corner's sight plane), and the right-hand side jumps
   // there: RK4 is then second order. P_shift itself is checked by the identity above.
-  const double coarse = relative_balance_residual(balance_case(Shifting::delta_plus, 1.0));
-  const double fine = relative_balance_residual(balance_case(Shifting::delta_plus, 0.5));
-  WARN("relative balance residual " << coarse << " at cfl 1, " << fine << " at cfl 0.5: ratio "
-                                    << coarse / fine);
-  CHECK(coarse / fine >= 8.0);
+  CHECK(balance_ratio(Shifting::delta_plus) >= 8.0);
 }
 
 TEST_CASE("Balance residual of the moving cylinder falls like dt^4 when the cfl halves") {
-  const double coarse = relative_balance_residual(balance_case(Shifting::none, 1.0));
-  const double fine = relative_balance_residual(balance_case(Shifting::none, 0.5));
-  WARN("relative balance residual " << coarse << " at cfl 1, " << fine << " at cfl 0.5: ratio "
-                                    << coarse / fine);
-  CHECK(coarse / fine >= 8.0);
+  CHECK(balance_ratio(Shifting::none) >= 8.0);
 }
 
 TEST_CASE("Inviscid periodic box with delta = 0: E_M + E_C constant up to O(dt^4)") {

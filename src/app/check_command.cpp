@@ -32,9 +32,9 @@ int check_command(const Options& options) {
   const Case& c = loaded.data;
   const geometry::Scene scene = geometry::build_scene(c);
   const TimeStep ts = choose_time_step(c);
-  check_motion_clearance(geometry::make_solids(c, scene), c.domain, kernel_clearance(c), ts.dt,
-                         ts.steps);
-  check_probes(c, geometry::make_solids(c, scene));
+  std::vector<Solid> solids = geometry::make_solids(c, scene);
+  check_motion_clearance(solids, c.domain, kernel_clearance(c), ts.dt, ts.steps);
+  check_probes(c, solids);
   std::size_t ghosts = 0;
   for (const geometry::Solid& s : scene.solids)
     ghosts += s.ghost_count();
@@ -60,9 +60,8 @@ int check_command(const Options& options) {
   std::printf("  scheme: shifting = %s, viscous_extension = %s, delta = %.4g\n",
               shifting_name(c.scheme.shifting), extension.c_str(), c.scheme.delta);
   if (c.trackers.enabled())
-    std::printf("  trackers: %zu (spacing %.4g m, %d bands)\n",
-                seed_trackers(c, geometry::make_solids(c, scene)).size(), c.trackers.spacing,
-                c.trackers.bands);
+    std::printf("  trackers: %zu (spacing %.4g m, %d bands)\n", seed_trackers(c, solids).size(),
+                c.trackers.spacing, c.trackers.bands);
   if (!c.probes.empty()) {
     std::size_t points = 0;
     for (const Case::Probe& p : c.probes)
@@ -76,7 +75,7 @@ int check_command(const Options& options) {
     // The initial scene for ParaView: fluid, ghosts with their mirror nodes, body nodes.
     const std::filesystem::path out = *options.out_dir;
     std::filesystem::create_directories(out);
-    Simulation sim(c, initial_particles(c, scene.fluid), geometry::make_solids(c, scene));
+    Simulation sim(c, initial_particles(c, scene.fluid), std::move(solids));
     io::VtkSeries(out, "particles").write(particle_frame(sim));
     if (!c.bodies.empty())
       io::VtkSeries(out, "body").write(outline_frame(sim));

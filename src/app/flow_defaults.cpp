@@ -15,7 +15,7 @@ void resolve_flow_defaults(io::LoadedCase& loaded) {
   for (std::size_t k = 0; k < c.bodies.size(); ++k) {
     const BodyShape& shape = c.bodies[k].shape;
     Solid s;
-    s.name = shape.name.empty() ? "body" + std::to_string(k + 1) : shape.name;
+    s.name = shape.name; // the loader names unnamed bodies; for the reason's text only
     s.reference_point = shape.center;
     s.motion = c.bodies[k].motion;
     for (const Vec& v : geometry::load_outline(shape))

@@ -49,21 +49,17 @@ void draw_ledger_plots(const Case& c, const LedgerHistory& ledger,
                        const std::filesystem::path& png_dir) {
   if (!c.render.enabled || ledger.rows.size() < 2)
     return;
-  std::filesystem::create_directories(png_dir);
   const std::vector<double> t = scaled_time(c, ledger);
   std::vector<render::Series> powers;
   for (const char* name :
        {"dEM_dt", "dEC_dt", "P_V", "P_delta", "Ps_P", "Ps_C", "Pbf_P", "Ps_V", "Pbf_V"})
     powers.push_back(series(name, t, ledger.column(name)));
-  const int w = c.render.width, h = std::max(c.render.height, c.render.width / 2);
-  render::render_chart_png((png_dir / "powers.png").string(), c.name + ": powers", "t U/D [-]",
-                           "power [W/m]", powers, w, h);
+  draw_chart(c, png_dir, "powers.png", "powers", "power [W/m]", powers);
   const std::vector<render::Series> energy = {
       series("E_M - E_M(0)", t, change(ledger, "E_M")),
       series("E_C - E_C(0)", t, change(ledger, "E_C")), series("Q_V", t, ledger.column("Q_V")),
       series("W_bf", t, ledger.column("W_bf")), series("W_s", t, ledger.column("W_s"))};
-  render::render_chart_png((png_dir / "energy.png").string(), c.name + ": energy", "t U/D [-]",
-                           "energy [J/m]", energy, w, h);
+  draw_chart(c, png_dir, "energy.png", "energy", "energy [J/m]", energy);
 }
 
 void draw_force_plot(const Case& c, const LedgerHistory& forces,
@@ -131,9 +127,8 @@ void draw_convergence_plot(const Case& c, const std::vector<ResolvedRun>& runs,
       std::snprintf(label, sizeof label, "%s, D/dx = %g", name, run.D_over_dx);
       terms.push_back(series(label, scaled_time(c, run.ledger), run.ledger.column(name)));
     }
-  const int w = c.render.width, h = std::max(c.render.height, c.render.width / 2);
-  render::render_chart_png(path.string(), c.name + ": extra power terms of eq. (18)", "t U/D [-]",
-                           "power [W/m]", terms, w, h);
+  draw_chart(c, path.parent_path(), path.filename().string(), "extra power terms of eq. (18)",
+             "power [W/m]", terms);
 }
 
 } // namespace dsph::app
