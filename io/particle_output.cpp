@@ -233,6 +233,16 @@ void write_vtu(const OutlineFrame& f, const std::string& path) {
     }
     total += f.nodes[b].size();
   }
+  for (const auto* distribution : {&f.pressure, &f.Cp, &f.Cf}) {
+    if (distribution->empty())
+      continue;
+    bool fits = distribution->size() == bodies;
+    for (std::size_t b = 0; fits && b < bodies; ++b)
+      fits = (*distribution)[b].size() == f.nodes[b].size();
+    if (!fits)
+      throw std::invalid_argument("outline frame: a surface distribution (pressure, Cp, Cf) "
+                                  "must have one value per node of every body");
+  }
 
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
@@ -273,6 +283,17 @@ void write_vtu(const OutlineFrame& f, const std::string& path) {
   grid->SetCells(VTK_POLY_LINE, cells);
   grid->GetPointData()->SetNormals(normals);
   grid->GetPointData()->AddArray(point_body);
+  for (const auto& [name, distribution] :
+       {std::pair<const char*, const std::vector<std::vector<double>>*>{"pressure", &f.pressure},
+        {"Cp", &f.Cp},
+        {"Cf", &f.Cf}}) {
+    if (distribution->empty())
+      continue;
+    std::vector<double> values;
+    for (const std::vector<double>& body : *distribution)
+      values.insert(values.end(), body.begin(), body.end());
+    grid->GetPointData()->AddArray(scalar_array<vtkDoubleArray>(name, values));
+  }
   grid->GetCellData()->AddArray(cell_body);
   grid->GetFieldData()->AddArray(names);
   add_time(grid, f.time);

@@ -47,6 +47,11 @@ struct OutlineFrame {
   std::vector<std::string> names;
   std::vector<std::vector<std::array<double, 2>>> nodes;   // [m]
   std::vector<std::vector<std::array<double, 2>>> normals; // unit vectors
+  // The surface distributions at the nodes, per body in the order of nodes (each either
+  // empty, then not written, or one value per node of every body): the pressure [Pa],
+  // Cp = (p - p_b) / (rho0 U^2 / 2) and Cf = tau / (rho0 U^2 / 2), tau the traction along
+  // the counter-clockwise tangent. NaN where no fluid is next to a node.
+  std::vector<std::vector<double>> pressure, Cp, Cf;
 };
 
 // Each writes one .vtu file (binary, ZLib-compressed, appended raw data, 64-bit
@@ -58,7 +63,8 @@ struct OutlineFrame {
 // `density`, `velocity` (3 components, z = 0), `vorticity`, `mass`, `volume`,
 // `neighbours`, `kernel_sum`, `mirror_node` (3 comp.), `normal` (3 comp.), `u_B` (3 comp.).
 // Outlines: one closed VTK_POLY_LINE cell per body; point arrays `normal` (3 comp.) and
-// `body` (the body's index), cell array `body`, field array `body_names`.
+// `body` (the body's index), with `pressure`, `Cp` and `Cf` when the frame has them, cell
+// array `body`, field array `body_names`.
 // Both carry the time as the one-value field array `TimeValue`, which ParaView reads.
 void write_vtu(const ParticleFrame& frame, const std::string& path);
 void write_vtu(const OutlineFrame& frame, const std::string& path);

@@ -74,6 +74,70 @@ bool padded_y_range(const std::vector<Series>& series, double range[2]) {
   return true;
 }
 
+// Where the legend goes so that it hides no curve. Its box is estimated in pixels (one
+// row of the label font per series, the longest label, the line sample) against the plot
+// area VTK leaves inside the title and axis labels, then tried in the four corners: the
+// first corner no curve passes through gets it. If every corner holds data, the y range
+// is raised until the curves leave a band at the top free for the legend.
+struct LegendPlace {
+  int horizontal = vtkChartLegend::RIGHT;
+  int vertical = vtkChartLegend::TOP;
+};
+
+LegendPlace place_legend(const std::vector<Series>& series, double y_range[2], int width,
+                         int height, int font) {
+  std::size_t rows = 0, longest = 0;
+  double x_lo = std::numeric_limits<double>::infinity(), x_hi = -x_lo;
+  for (const Series& s : series) {
+    if (s.x.size() < 2)
+      continue;
+    ++rows;
+    longest = std::max(longest, s.name.size());
+    for (const double x : s.x)
+      if (std::isfinite(x)) {
+        x_lo = std::min(x_lo, x);
+        x_hi = std::max(x_hi, x);
+      }
+  }
+  LegendPlace place;
+  if (rows == 0 || !(x_lo < x_hi))
+    return place;
+  // The plot area: the title and the x axis take about 6 font heights, the y axis labels
+  // and title about 7 font widths; the box is taken 15 % larger than estimated.
+  const double plot_w = std::max(1.0, width - 7.0 * font),
+               plot_h = std::max(1.0, height - 6.0 * font);
+  const double box_w = std::min(1.0, 1.15 * (0.6 * font * longest + 4.0 * font) / plot_w);
+  const double box_h = std::min(1.0, 1.15 * (rows * 1.25 * font + font) / plot_h);
+  auto holds_data = [&](double fx0, double fx1, double fy0, double fy1) {
+    const double x0 = x_lo + fx0 * (x_hi - x_lo), x1 = x_lo + fx1 * (x_hi - x_lo);
+    const double y0 = y_range[0] + fy0 * (y_range[1] - y_range[0]);
+    const double y1 = y_range[0] + fy1 * (y_range[1] - y_range[0]);
+    auto inside = [&](double x, double y) { return x >= x0 && x <= x1 && y >= y0 && y <= y1; };
+    for (const Series& s : series)
+      for (std::size_t k = 1; s.x.size() >= 2 && k < s.x.size(); ++k)
+        for (int part = 0; part <= 8; ++part) { // points along the segment, ends included
+          const double a = part / 8.0;
+          if (inside((1 - a) * s.x[k - 1] + a * s.x[k], (1 - a) * s.y[k - 1] + a * s.y[k]))
+            return true;
+        }
+    return false;
+  };
+  const std::pair<int, int> corners[] = {{vtkChartLegend::RIGHT, vtkChartLegend::TOP},
+                                         {vtkChartLegend::LEFT, vtkChartLegend::TOP},
+                                         {vtkChartLegend::RIGHT, vtkChartLegend::BOTTOM},
+                                         {vtkChartLegend::LEFT, vtkChartLegend::BOTTOM}};
+  for (const auto& [h, v] : corners) {
+    const double fx0 = h == vtkChartLegend::RIGHT ? 1.0 - box_w : 0.0;
+    const double fy0 = v == vtkChartLegend::TOP ? 1.0 - box_h : 0.0;
+    if (!holds_data(fx0, fx0 + box_w, fy0, fy0 + box_h))
+      return LegendPlace{h, v};
+  }
+  // A band at the top: the data keeps the lower (1 - box_h) of the plot.
+  const double share = std::max(0.25, 1.0 - box_h);
+  y_range[1] = y_range[0] + (y_range[1] - y_range[0]) / share;
+  return place;
+}
+
 } // namespace
 
 void render_chart_png(const std::string& path, const std::string& title, const std::string& x_title,
@@ -104,10 +168,14 @@ void render_chart_png(const std::string& path, const std::string& title, const s
   detail::style_text(chart->GetTitleProperties(), (font * 5) / 4, true);
   style_axis(chart->GetAxis(vtkAxis::BOTTOM), x_title, font);
   style_axis(chart->GetAxis(vtkAxis::LEFT), y_title, font);
+  double y_range[2];
+  const bool have_range = padded_y_range(series, y_range);
+  const LegendPlace legend =
+      have_range ? place_legend(series, y_range, width, height, font) : LegendPlace{};
   chart->SetShowLegend(true);
   chart->GetLegend()->SetLabelSize(font);
-  chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
-  chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
+  chart->GetLegend()->SetHorizontalAlignment(legend.horizontal);
+  chart->GetLegend()->SetVerticalAlignment(legend.vertical);
 
   for (std::size_t i = 0; i < series.size(); ++i) {
     if (series[i].x.size() < 2) {
@@ -123,8 +191,7 @@ void render_chart_png(const std::string& path, const std::string& title, const s
       line->GetPen()->SetLineType(vtkPen::DASH_LINE);
     }
   }
-  double y_range[2];
-  if (padded_y_range(series, y_range)) {
+  if (have_range) {
     chart->GetAxis(vtkAxis::LEFT)->SetBehavior(vtkAxis::FIXED);
     chart->GetAxis(vtkAxis::LEFT)->SetRange(y_range);
   }

@@ -10,19 +10,25 @@
 #include "render/detail/text_style.hpp"
 
 #include <vtkActor.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
 #include <vtkDoubleArray.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkLookupTable.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
 #include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace dsph::render {
 
@@ -40,6 +46,22 @@ vtkSmartPointer<vtkLookupTable> diverging_lookup_table(double limit) {
   const Rgb nan = colours::not_a_number;
   table->SetNanColor(nan.r / 255.0, nan.g / 255.0, nan.b / 255.0, 1.0);
   return table;
+}
+
+// A mapper colouring the data's point (or cell) scalars through the table over its range.
+vtkSmartPointer<vtkPolyDataMapper> mapped_scalars(vtkPolyData* data, vtkLookupTable* table,
+                                                  bool cell_scalars) {
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputData(data);
+  mapper->ScalarVisibilityOn();
+  if (cell_scalars)
+    mapper->SetScalarModeToUseCellData();
+  else
+    mapper->SetScalarModeToUsePointData();
+  mapper->SetColorModeToMapScalars();
+  mapper->SetLookupTable(table);
+  mapper->UseLookupTableScalarRangeOn();
+  return mapper;
 }
 
 vtkSmartPointer<vtkRenderer> make_colour_bar_renderer(const detail::Layout& layout,
@@ -149,17 +171,73 @@ void render_field_png(const std::string& path, const Frame& frame, const std::ve
   cloud->GetPointData()->SetScalars(scalars);
 
   auto table = diverging_lookup_table(limit);
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputData(cloud);
-  mapper->ScalarVisibilityOn();
-  mapper->SetScalarModeToUsePointData();
-  mapper->SetColorModeToMapScalars();
-  mapper->SetLookupTable(table);
-  mapper->UseLookupTableScalarRangeOn();
+  const auto mapper = mapped_scalars(cloud, table, false);
 
   auto renderer = detail::make_scene_renderer(frame, layout);
   renderer->AddActor(
       detail::make_points_actor(mapper, detail::point_size_pixels(layout, point_size_world)));
+  picture.window()->AddRenderer(renderer);
+  picture.window()->AddRenderer(make_colour_bar_renderer(layout, table, title));
+  picture.write_png(path);
+}
+
+std::array<int, 2> field_raster_size(const Frame& frame) {
+  validate(frame);
+  const detail::Layout layout = detail::particle_layout(frame, true);
+  return {std::max(1, static_cast<int>(std::ceil(layout.box.width()))),
+          std::max(1, static_cast<int>(std::ceil(layout.box.height())))};
+}
+
+void render_raster_png(const std::string& path, const Frame& frame, const Raster& raster,
+                       const std::string& title, double limit) {
+  validate(frame);
+  if (raster.nx <= 0 || raster.ny <= 0)
+    throw std::invalid_argument("field raster: " + std::to_string(raster.nx) + " x " +
+                                std::to_string(raster.ny) + " cells; both must be positive");
+  detail::check_lengths(static_cast<std::size_t>(raster.nx) * static_cast<std::size_t>(raster.ny),
+                        raster.value.size(), "raster value");
+  if (!(limit > 0.0) || !std::isfinite(limit))
+    limit = automatic_field_limit(raster.value);
+  const detail::Layout layout = detail::particle_layout(frame, true);
+
+  detail::PictureWindow picture(frame.width, frame.height); // first: outlives the VTK objects
+  // Cell corners on a (nx + 1) x (ny + 1) lattice, shifted by the box centre like the
+  // particles (scene.hpp); one quad per finite cell, coloured by its value.
+  const double cx = 0.5 * (frame.lo[0] + frame.hi[0]), cy = 0.5 * (frame.lo[1] + frame.hi[1]);
+  const double sx = (frame.hi[0] - frame.lo[0]) / raster.nx;
+  const double sy = (frame.hi[1] - frame.lo[1]) / raster.ny;
+  vtkNew<vtkPoints> points;
+  points->SetNumberOfPoints(static_cast<vtkIdType>(raster.nx + 1) * (raster.ny + 1));
+  for (int j = 0; j <= raster.ny; ++j)
+    for (int i = 0; i <= raster.nx; ++i)
+      points->SetPoint(static_cast<vtkIdType>(j) * (raster.nx + 1) + i, frame.lo[0] + i * sx - cx,
+                       frame.lo[1] + j * sy - cy, detail::particle_depth);
+  vtkNew<vtkCellArray> quads;
+  vtkNew<vtkDoubleArray> scalars;
+  scalars->SetName(title.c_str());
+  for (int j = 0; j < raster.ny; ++j)
+    for (int i = 0; i < raster.nx; ++i) {
+      const double v = raster.value[static_cast<std::size_t>(j) * raster.nx + i];
+      if (!std::isfinite(v))
+        continue;
+      const vtkIdType a = static_cast<vtkIdType>(j) * (raster.nx + 1) + i;
+      const vtkIdType corners[4] = {a, a + 1, a + raster.nx + 2, a + raster.nx + 1};
+      quads->InsertNextCell(4, corners);
+      scalars->InsertNextValue(v);
+    }
+  vtkNew<vtkPolyData> cells;
+  cells->SetPoints(points);
+  cells->SetPolys(quads);
+  cells->GetCellData()->SetScalars(scalars);
+
+  auto table = diverging_lookup_table(limit);
+  const auto mapper = mapped_scalars(cells, table, true);
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  actor->GetProperty()->LightingOff();
+
+  auto renderer = detail::make_scene_renderer(frame, layout);
+  renderer->AddActor(actor);
   picture.window()->AddRenderer(renderer);
   picture.window()->AddRenderer(make_colour_bar_renderer(layout, table, title));
   picture.write_png(path);

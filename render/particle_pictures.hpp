@@ -4,6 +4,7 @@
 
 #include "render/frame.hpp"
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,23 @@ void render_trackers_png(const std::string& path, const Frame& frame, const std:
 void render_field_png(const std::string& path, const Frame& frame, const std::vector<double>& x,
                       const std::vector<double>& y, const std::vector<double>& value,
                       const std::string& title, double point_size_world, double limit = 0.0);
+
+// A field sampled on a raster of cells tiling the tank box [frame.lo, frame.hi]: nx
+// across, ny up, value[j * nx + i] for cell (i, j) counted from the lower-left corner.
+// A NaN cell (no fluid there) is left out, so the background shows through it.
+struct Raster {
+  int nx = 0, ny = 0;
+  std::vector<double> value;
+};
+
+// The raster size with one cell per pixel of the tank box in a field picture of frame.
+std::array<int, 2> field_raster_size(const Frame& frame);
+
+// The raster's cells coloured like render_field_png's particles (same map, same limit
+// rule, same scalar bar), bodies and tank drawn over them. Throws std::invalid_argument
+// when value has not nx * ny entries or nx, ny are not positive.
+void render_raster_png(const std::string& path, const Frame& frame, const Raster& raster,
+                       const std::string& title, double limit = 0.0);
 
 // The colour range a field picture uses when no limit is given: the 99.5th percentile of
 // |value| over the finite values, so that a few peaks (e.g. vorticity at a body's

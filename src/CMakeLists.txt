@@ -9,7 +9,9 @@ add_library(deltasph_core
   fluid_rhs.cpp
   force_statistics.cpp
   ghost_extension.cpp
+  mls_interpolation.cpp
   ghost_particles.cpp
+  ghost_traction.cpp
   initial_conditions.cpp
   ledger.cpp
   neighbour_grid.cpp
@@ -19,6 +21,7 @@ add_library(deltasph_core
   runge_kutta.cpp
   simulation.cpp
   solid.cpp
+  surface_stress.cpp
   time_step.cpp
   trackers.cpp
   vorticity.cpp)

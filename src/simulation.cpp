@@ -4,6 +4,7 @@
 
 #include "density_gradient.hpp"
 #include "fluid_rhs.hpp"
+#include "ghost_traction.hpp"
 #include "parallel.hpp"
 #include "phase_clock.hpp"
 
@@ -180,6 +181,49 @@ std::vector<ProbeValues> Simulation::probe(const std::vector<Vec>& points) {
   for (const Vec& x : points)
     values.push_back(shepard_probe(x, scheme_.kernel, grid_, f));
   return values;
+}
+
+std::vector<SurfaceStress> Simulation::surface_stress(std::size_t solid,
+                                                      const std::vector<SurfaceStation>& stations,
+                                                      const std::vector<double>& lengths) const {
+  const StateView<const double> y = state();
+  const MlsFields f{{fields_.position[0].data(), fields_.position[1].data()}, // wrapped
+                    {y.u[0], y.u[1]},
+                    fields_.pressure.data(),
+                    fields_.volume.data()};
+  std::vector<Vec> points;
+  for (const SurfaceStation& s : stations)
+    points.push_back(s.x);
+  const std::vector<Vec> traction =
+      viscous_traction(scheme_, grid_, y, fields_, ghosts_, ghost_sight_planes_,
+                       static_cast<std::int32_t>(solid), points, lengths);
+  std::vector<SurfaceStress> values(stations.size());
+  for (std::size_t k = 0; k < stations.size(); ++k) {
+    values[k].pressure = surface_pressure(stations[k], scheme_.kernel, grid_, f);
+    const Vec& n = stations[k].normal;
+    values[k].shear = traction[k].dot(Vec(-n[1], n[0]));
+  }
+  return values;
+}
+
+Simulation::BodySurface Simulation::body_surface(std::size_t k) const {
+  const Solid& solid = solids_.at(k);
+  const RigidState state = rigid_state(solid.motion, t_);
+  const Vec centre = solid.reference_point + state.position;
+  std::vector<SurfaceStation> stations;
+  BodySurface surface;
+  for (std::size_t n = 0; n < solid.node_position.size(); ++n) {
+    SurfaceStation s;
+    const Vec arm = rotate(state.angle, solid.node_position[n]);
+    s.x = centre + arm;
+    s.normal = rotate(state.angle, solid.node_normal[n]);
+    s.dp_dn = case_.fluid.rho0 * (scheme_.gravity - point_acceleration(state, arm)).dot(s.normal);
+    stations.push_back(s);
+    surface.node.push_back(s.x);
+    surface.normal.push_back(s.normal);
+  }
+  surface.stress = surface_stress(k, stations, node_lengths(surface.node));
+  return surface;
 }
 
 SimulationSnapshot Simulation::snapshot() const {

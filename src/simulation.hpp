@@ -15,6 +15,7 @@
 #include "scheme.hpp"
 #include "solid.hpp"
 #include "state.hpp"
+#include "surface_stress.hpp"
 #include "time_step.hpp"
 #include "trackers.hpp"
 #include "vorticity.hpp"
@@ -127,6 +128,20 @@ public:
   // The flow at the points (probes.hpp) at the current state: u, v, p and the vorticity
   // by Shepard interpolation over the fluid, after output_fields().
   std::vector<ProbeValues> probe(const std::vector<Vec>& points);
+  // A body's nodes now (world coordinates, normals into the fluid) with the pressure
+  // (surface_stress.hpp) and the viscous traction of the ghosts (ghost_traction.hpp) at
+  // each, at the state of the last output_fields() call. solid: its index in solids().
+  struct BodySurface {
+    std::vector<Vec> node, normal;
+    std::vector<SurfaceStress> stress;
+  };
+  BodySurface body_surface(std::size_t solid) const;
+  // The same at given points of any solid's surface (the walls' too), each standing for
+  // lengths[k] of it; the stations should cover the solid's surface, which is where its
+  // ghosts' traction is shared out.
+  std::vector<SurfaceStress> surface_stress(std::size_t solid,
+                                            const std::vector<SurfaceStation>& stations,
+                                            const std::vector<double>& lengths) const;
   const FluidFields& fluid_fields() const { return fields_; }
 
   // Bytes held by the simulation's particle arrays (state, RK4 buffers, fields, grid).

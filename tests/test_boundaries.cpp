@@ -115,6 +115,32 @@ double poiseuille_wall_shear(double rho0, double t) {
   return rho0 * tau;
 }
 
+// The largest relative error of the wall shear stress of the walls' ghosts
+// (ghost_traction.hpp) at 16 points of each wall, each standing for a 16th of it,
+// against the series' at the current time.
+double surface_shear_error(Simulation& sim) {
+  sim.output_fields();
+  const double L = poiseuille_L, length = sim.case_data().domain.length(0);
+  const double expected = poiseuille_wall_shear(sim.case_data().fluid.rho0, sim.time());
+  std::vector<SurfaceStation> stations;
+  for (const double wall : {0.0, L})
+    for (int k = 0; k < 16; ++k) {
+      SurfaceStation st;
+      st.x = Vec((k + 0.5) * length / 16, wall);
+      st.normal = Vec(0.0, wall == 0.0 ? 1.0 : -1.0);
+      stations.push_back(st);
+    }
+  const std::size_t walls = sim.solids().size() - 1;
+  const std::vector<SurfaceStress> stress =
+      sim.surface_stress(walls, stations, std::vector<double>(stations.size(), length / 16));
+  double worst = 0.0;
+  for (std::size_t k = 0; k < stations.size(); ++k)
+    // The traction on each wall points along +x, the flow's direction; t = n turned +90°
+    // is -x on the floor and +x on the roof.
+    worst = std::max(worst, std::abs(-stations[k].normal[1] * stress[k].shear / expected - 1.0));
+  return worst;
+}
+
 } // namespace
 
 // Measured: 0.26 %, 1.0 % and 1.1 % of u_max at t = 0.1, 0.5, 1. With h/dx = 2 the
@@ -129,6 +155,13 @@ TEST_CASE("Poiseuille flow between plates: the series solution within 2 % of u_m
     CHECK(error < 0.02);
   }
   CHECK(sim.max_relative_identity_residual() < 1e-10);
+
+  // The wall shear stress of the walls' ghosts at points of both walls
+  // (ghost_traction.hpp), against the series' rho0 F L / 2 once steady.
+  const double worst = surface_shear_error(sim);
+  WARN("Poiseuille at t = " << sim.time() << ": wall shear within " << 100 * worst
+                            << " % of rho0 F L / 2 at 32 points of the walls");
+  CHECK(worst < 0.02);
 }
 
 // The paper's settings (h/dx = 2) with each viscous extension. The walls hold the
@@ -141,16 +174,23 @@ TEST_CASE("Poiseuille flow between plates: the series solution within 2 % of u_m
 // the lattice error of the viscous operator plus that of the extension; measured at
 // t = 0.5 (max over the fluid, of u_max): u0m 10.2 %, noslip_mirror 4.1 %,
 // normal_kept 10.2 %. The limits are these plus 1 % of u_max, so that the figures behind
-// the paper's settings are guarded.
+// the paper's settings are guarded. The wall shear stress of the ghosts at 32 points
+// of the walls (ghost_traction.hpp, the Cf of body outputs) is within 0.39 % of the
+// series' with u0m and normal_kept, 0.13 % with noslip_mirror; at h/dx = 3 (the test
+// above) 0.001 %. Limit: the issue's 2 %. (The fluid's own velocity gradient at the
+// wall, fitted over the kernel support, read it within 1.5 %, 3.8 % and 0.12 %.)
 TEST_CASE(
     "Poiseuille at h/dx = 2: the wall shear of the series, and the profile error, each extension") {
   const double t = 0.5;
-  const std::vector<std::pair<ViscousExtension, double>> limits = {
-      {ViscousExtension::u0m, 0.112},
-      {ViscousExtension::noslip_mirror, 0.052},
-      {ViscousExtension::normal_kept, 0.112}};
+  struct Limits {
+    ViscousExtension extension;
+    double profile, surface_shear;
+  };
+  const std::vector<Limits> limits = {{ViscousExtension::u0m, 0.112, 0.02},
+                                      {ViscousExtension::noslip_mirror, 0.052, 0.02},
+                                      {ViscousExtension::normal_kept, 0.112, 0.02}};
   REQUIRE(limits.size() == viscous_extensions().size());
-  for (const auto& [extension, limit] : limits) {
+  for (const auto& [extension, limit, shear_limit] : limits) {
     INFO("viscous extension " << viscous_extension_name(extension));
     const Case c = poiseuille_case(2.0, extension);
     Simulation sim = make_simulation(c);
@@ -162,12 +202,15 @@ TEST_CASE(
     const double shear = -p.force[0].viscous[0] / wall_length;
     const double expected = poiseuille_wall_shear(c.fluid.rho0, sim.time());
     const double error = poiseuille_error(sim);
+    const double surface_error = surface_shear_error(sim);
     WARN(viscous_extension_name(extension)
          << " at h/dx = 2, t = " << sim.time() << ": wall shear " << shear / expected
-         << " of the series', max |u - u_series| / u_max = " << error);
+         << " of the series', max |u - u_series| / u_max = " << error
+         << ", the ghosts' wall shear at 32 points within " << 100 * surface_error << " %");
     CHECK(shear == Approx(expected).epsilon(0.01));
     CHECK(std::abs(p.force[0].pressure[0]) < 1e-6 * std::abs(p.force[0].viscous[0]));
     CHECK(error < limit);
+    CHECK(surface_error < shear_limit);
   }
 }
 

@@ -7,6 +7,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace dsph;
@@ -35,12 +36,23 @@ Case::Body circle(const std::string& name, const Vec& centre, double radius) {
 // +4.3 % at 1/80: its convergence was the gap closing. The 4 % left does not fall with dx, so
 // the force is not yet within 1 % (issue 15). The limits are the measured errors plus 0.5 % of
 // rho0 g A; the gap's scene fails both.
+// The surface pressure read at the body's nodes (surface_stress.hpp) at t = 2 is within
+// 1.49 % (dx = 1/20) and 1.00 % (1/40) of rho0 g H of rho0 g (H - y) at every node; relative
+// to the local rho0 g (H - y) that is about 5 % and 3 % at the top of the disc, because the
+// fluid's own pressure sits below the hydrostatic one by 0.0140 and 0.0093 rho0 g H all
+// through the tank (what the tank test allows up to 2 %). The integral of the surface
+// pressure round the outline is rho0 g A within 0.66 % and 0.81 %: closer than eq. (12).
 TEST_CASE("Buoyancy: a body at rest in the hydrostatic tank is pushed up by rho0 g A") {
-  const double g = 1.0, R = 0.2;
+  const double g = 1.0, R = 0.2, H = 1.0;
   const double buoyancy = 1.0 * g * M_PI * R * R;
-  auto settled_lift = [&](double dx) {
+  struct Settled {
+    double lift = 0;          // eq. (12), mean over t in [1, 2]
+    double surface_error = 0; // max over the nodes of |p - rho0 g (H - y)| / (rho0 g H)
+    double surface_lift = 0;  // the surface pressure's integral round the outline
+  };
+  auto settle = [&](double dx) {
     Case c;
-    c.domain = Domain{{0.0, 0.0}, {2.0, 1.0}, {false, false}};
+    c.domain = Domain{{0.0, 0.0}, {2.0, H}, {false, false}};
     c.resolution.dx = dx;
     c.fluid.c0 = 10.0;
     c.fluid.nu = 0.01;
@@ -59,14 +71,33 @@ TEST_CASE("Buoyancy: a body at rest in the hydrostatic tank is pushed up by rho0
     });
     run_to(sim, 2.0);
     CHECK(sim.extension_counts().empty == 0);
-    return lift / static_cast<double>(samples);
+    Settled s;
+    s.lift = lift / static_cast<double>(samples);
+    sim.output_fields();
+    const Simulation::BodySurface surface = sim.body_surface(0);
+    for (std::size_t k = 0; k < surface.node.size(); ++k) {
+      const double expected = c.fluid.rho0 * g * (H - surface.node[k][1]);
+      s.surface_error = std::max(s.surface_error, std::abs(surface.stress[k].pressure - expected) /
+                                                      (c.fluid.rho0 * g * H));
+    }
+    s.surface_lift =
+        surface_force(surface.normal, node_lengths(surface.node), surface.stress, 0.0).pressure[1];
+    return s;
   };
-  const double coarse = settled_lift(1.0 / 20) / buoyancy - 1.0;
-  const double fine = settled_lift(1.0 / 40) / buoyancy - 1.0;
+  const Settled coarse = settle(1.0 / 20), fine = settle(1.0 / 40);
+  const double coarse_lift = coarse.lift / buoyancy - 1.0, fine_lift = fine.lift / buoyancy - 1.0;
   WARN("buoyancy of a disc R = 0.2, mean over t in [1, 2]: "
-       << 100 * coarse << " % off rho0 g A at dx = 1/20, " << 100 * fine << " % at 1/40");
-  CHECK(std::abs(coarse) < 0.044);
-  CHECK(std::abs(fine) < 0.045);
+       << 100 * coarse_lift << " % off rho0 g A at dx = 1/20, " << 100 * fine_lift
+       << " % at 1/40; at t = 2 the surface pressure is within " << 100 * coarse.surface_error
+       << " % and " << 100 * fine.surface_error << " % of rho0 g H at every node, and its "
+       << "integral " << 100 * (coarse.surface_lift / buoyancy - 1.0) << " % and "
+       << 100 * (fine.surface_lift / buoyancy - 1.0) << " % off rho0 g A");
+  CHECK(std::abs(coarse_lift) < 0.044);
+  CHECK(std::abs(fine_lift) < 0.045);
+  for (const Settled& s : {coarse, fine}) {
+    CHECK(s.surface_error < 0.02);
+    CHECK(s.surface_lift == Approx(buoyancy).epsilon(0.01));
+  }
 }
 
 // A circle accelerated from rest in fluid at rest: potential flow gives the pressure

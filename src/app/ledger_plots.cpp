@@ -31,15 +31,17 @@ std::vector<double> change(const LedgerHistory& ledger, const std::string& name)
   return v;
 }
 
-// png_dir/file: the series against tU/D, at the case's picture width; nothing if none.
+// png_dir/file: the series against x (tU/D unless named), at the case's picture width;
+// nothing if none.
 void draw_chart(const Case& c, const std::filesystem::path& png_dir, const std::string& file,
                 const std::string& title, const std::string& y_title,
-                const std::vector<render::Series>& lines) {
+                const std::vector<render::Series>& lines,
+                const std::string& x_title = "t U/D [-]") {
   if (lines.empty())
     return;
   std::filesystem::create_directories(png_dir);
   const int w = c.render.width, h = std::max(c.render.height, c.render.width / 2);
-  render::render_chart_png((png_dir / file).string(), c.name + ": " + title, "t U/D [-]", y_title,
+  render::render_chart_png((png_dir / file).string(), c.name + ": " + title, x_title, y_title,
                            lines, w, h);
 }
 
@@ -114,6 +116,31 @@ void draw_probe_plot(const Case& c, const LedgerHistory& probes,
     lines.push_back(series(name + ": p - p_b [Pa]", t, p));
   }
   draw_chart(c, png_dir, "probes.png", "probes", "u, v [m/s]; p - p_b [Pa]", lines);
+}
+
+void draw_surface_plot(const Case& c, const std::vector<SurfaceTable>& tables,
+                       const std::filesystem::path& png_dir, long index) {
+  if (!c.render.enabled)
+    return;
+  std::vector<render::Series> lines;
+  for (const SurfaceTable& t : tables) {
+    std::vector<double> theta, Cp, Cf;
+    const std::size_t n = t.theta.size();
+    for (std::size_t step = 0; step <= n; ++step) { // round to the front node again
+      const std::size_t i = (t.front + step) % n;
+      theta.push_back(step == n ? 360.0 : t.theta[i]);
+      Cp.push_back(t.Cp[i]);
+      Cf.push_back(10.0 * t.Cf[i]);
+    }
+    lines.push_back(series(t.body + ": Cp", theta, Cp));
+    lines.push_back(series(t.body + ": 10 Cf", theta, Cf));
+  }
+  char file[40], title[64];
+  std::snprintf(file, sizeof file, "surface_%06ld.png", index);
+  std::snprintf(title, sizeof title, "surface pressure and friction, t U/D = %.3g",
+                tables.empty() ? 0.0 : tables.front().time * c.reference.U / c.reference.L);
+  draw_chart(c, png_dir, file, title, "Cp, 10 Cf [-]", lines,
+             "angle from the front stagnation point, counter-clockwise [deg]");
 }
 
 void draw_convergence_plot(const Case& c, const std::vector<ResolvedRun>& runs,

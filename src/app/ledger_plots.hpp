@@ -4,6 +4,7 @@
 
 #include "case.hpp"
 #include "ledger_history.hpp"
+#include "surface_output.hpp"
 
 #include <filesystem>
 #include <vector>
@@ -25,6 +26,11 @@ void draw_force_plot(const Case& c, const LedgerHistory& forces,
 // probes.csv). Nothing if rendering is off or no point probe has two samples.
 void draw_probe_plot(const Case& c, const LedgerHistory& probes,
                      const std::filesystem::path& png_dir);
+
+// png/surface_NNNNNN.png (NNNNNN = index): Cp and 10 Cf of each body against the angle from
+// its front stagnation point. Nothing if rendering is off.
+void draw_surface_plot(const Case& c, const std::vector<SurfaceTable>& tables,
+                       const std::filesystem::path& png_dir, long index);
 
 // One run of a convergence study: its D/dx and its ledger.
 struct ResolvedRun {

@@ -1,20 +1,17 @@
-// The pictures of one frame: trackers in their bands, and fields with fluid particles
-// as squares of side dx coloured on a diverging map; tU/D in a corner.
+// The pictures of one frame: trackers in their bands, and fields interpolated to the
+// pixels (field_raster.hpp) coloured on a diverging map; tU/D in a corner.
 #include "pictures.hpp"
 
+#include "field_raster.hpp"
 #include "render/particle_pictures.hpp"
 
 #include <cstdio>
+#include <optional>
 
 namespace dsph::app {
 
-void draw_pictures(const Case& c, const io::ParticleFrame& particles,
-                   const io::OutlineFrame& bodies, std::size_t fluid,
-                   const io::TrackerFrame* trackers, const std::filesystem::path& png_dir,
-                   long index) {
-  if (!c.render.enabled || c.render.fields.empty())
-    return;
-  std::filesystem::create_directories(png_dir);
+render::Frame picture_frame(const Case& c, const io::ParticleFrame& particles,
+                            const io::OutlineFrame& bodies) {
   render::Frame frame;
   frame.lo = {c.domain.lo[0], c.domain.lo[1]};
   frame.hi = {c.domain.hi[0], c.domain.hi[1]};
@@ -25,8 +22,18 @@ void draw_pictures(const Case& c, const io::ParticleFrame& particles,
   frame.label = label;
   for (const auto& outline : bodies.nodes)
     frame.bodies.push_back(render::Polygon{outline});
-  const std::vector<double> x(particles.x.begin(), particles.x.begin() + fluid);
-  const std::vector<double> y(particles.y.begin(), particles.y.begin() + fluid);
+  return frame;
+}
+
+void draw_pictures(const Case& c, const io::ParticleFrame& particles,
+                   const io::OutlineFrame& bodies, std::size_t fluid,
+                   const io::TrackerFrame* trackers, const std::filesystem::path& png_dir,
+                   long index) {
+  if (!c.render.enabled || c.render.fields.empty())
+    return;
+  std::filesystem::create_directories(png_dir);
+  const render::Frame frame = picture_frame(c, particles, bodies);
+  std::optional<FieldRasters> rasters; // made once for both fields, when one is drawn
   for (const std::string& field : c.render.fields) {
     char name[64];
     std::snprintf(name, sizeof name, "%s_%06ld.png", field.c_str(), index);
@@ -36,14 +43,12 @@ void draw_pictures(const Case& c, const io::ParticleFrame& particles,
                                     trackers->band, c.trackers.spacing);
       continue;
     }
+    if (!rasters)
+      rasters = field_rasters(c, particles, fluid, render::field_raster_size(frame));
     const bool vorticity = field == "vorticity";
-    const std::vector<double>& all = vorticity ? particles.vorticity : particles.pressure;
-    std::vector<double> value(all.begin(), all.begin() + fluid);
-    if (!vorticity) // pressure about its background, so the map's grey is p_b
-      for (double& p : value)
-        p -= c.fluid.p_background;
-    render::render_field_png((png_dir / name).string(), frame, x, y, value,
-                             vorticity ? "vorticity [1/s]" : "p - p_b [Pa]", c.resolution.dx);
+    render::render_raster_png((png_dir / name).string(), frame,
+                              vorticity ? rasters->vorticity : rasters->pressure,
+                              vorticity ? "vorticity [1/s]" : "p - p_b [Pa]");
   }
 }
 

@@ -4,10 +4,15 @@
 
 #include "case.hpp"
 #include "particle_output.hpp"
+#include "render/frame.hpp"
 
 #include <filesystem>
 
 namespace dsph::app {
+
+// What the pictures of a frame show besides the particles: the tank, the bodies and tU/D.
+render::Frame picture_frame(const Case& c, const io::ParticleFrame& particles,
+                            const io::OutlineFrame& bodies);
 
 // Writes png/<field>_NNNNNN.png for each field of c.render.fields from the first
 // `fluid` particles of the frame; trackers_NNNNNN.png only when there are trackers.

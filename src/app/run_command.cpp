@@ -7,6 +7,7 @@
 #include "probe_output.hpp"
 #include "probe_sampler.hpp"
 #include "probes.hpp"
+#include "surface_output.hpp"
 
 #include "atomic_file.hpp"
 #include "body_clearance.hpp"
@@ -88,8 +89,7 @@ std::vector<double> force_values(const Simulation& sim, const LedgerRow& row) {
     const Solid& s = sim.solids()[k];
     if (s.is_walls())
       continue;
-    const Vec& U = s.motion.velocity;
-    const Vec e = U.norm() > 0 ? Vec(U / U.norm()) : Vec(1.0, 0.0);
+    const Vec e = drag_direction(s);
     const Vec e_perp(-e[1], e[0]);
     const Vec Fp = -row.powers.force[k].pressure; // fluid on body
     const Vec Fv = -row.powers.force[k].viscous;
@@ -220,12 +220,15 @@ RunOutcome run_case(const io::LoadedCase& loaded, const std::filesystem::path& o
       return;
     PhaseClock clock;
     const io::ParticleFrame frame = particle_frame(sim);
-    const io::OutlineFrame outlines = outline_frame(sim);
+    io::OutlineFrame outlines = outline_frame(sim);
+    const std::vector<SurfaceTable> surfaces = surface_tables(sim);
+    add_surface_distributions(surfaces, outlines);
     const io::TrackerFrame tracker_points = tracker_frame(sim);
     if (vtu) {
       particles.write(frame);
       record.particle_frames = particles.frames();
       if (bodies) {
+        write_surface_csv(surfaces, out, bodies->frames());
         bodies->write(outlines);
         record.body_frames = bodies->frames();
       }
@@ -238,7 +241,10 @@ RunOutcome run_case(const io::LoadedCase& loaded, const std::filesystem::path& o
     }
     if (png) {
       draw_pictures(c, frame, outlines, sim.fluid_count(), &tracker_points, out / "png",
-                    record.pictures++);
+                    record.pictures);
+      if (!surfaces.empty())
+        draw_surface_plot(c, surfaces, out / "png", record.pictures);
+      ++record.pictures;
       record.png.done(t);
       summary.output_times.pictures_s += clock.lap();
     }

@@ -111,13 +111,20 @@ add_test(NAME "app: each entry episode is warned about once and counted in summa
                         echo \"warned $warned, counted $counted\" && test \"$warned\" -ge 1 && test \"$warned\" -eq \"$counted\""
                  ${app} ${cases}/cylinder.toml ${work}/entry)
 
-# A run writes particles.pvd and body.pvd listing every .vtu it wrote, at time.vtu_every.
-add_test(NAME "app: run writes ParaView series of particles and bodies"
-         COMMAND sh -c "\"$0\" run \"$1\" --set resolution.D_over_dx=8 --set time.end=0.2 --set time.vtu_every=0.1 --out \"$2\" &&
+# A run writes particles.pvd and body.pvd listing every .vtu it wrote, at time.vtu_every,
+# the bodies with their surface distributions, one surface CSV a body frame (from the
+# front stagnation point, theta = 0, on) and one surface plot a picture.
+add_test(NAME "app: run writes ParaView series of particles and bodies, and the surface files"
+         COMMAND sh -c "\"$0\" run \"$1\" --set resolution.D_over_dx=8 --set time.end=0.2 --set time.vtu_every=0.1 --set time.png_every=0.1 --out \"$2\" &&
                         test $(grep -c '<DataSet' \"$2/particles.pvd\") -eq 3 &&
                         test $(ls \"$2/particles\" | grep -c '^particles_00000[0-2].vtu$') -eq 3 &&
                         test $(grep -c '<DataSet' \"$2/body.pvd\") -eq 3 &&
-                        grep -q 'timestep=\"0.2\"' \"$2/particles.pvd\""
+                        grep -q 'timestep=\"0.2\"' \"$2/particles.pvd\" &&
+                        grep -q 'Name=\"Cp\"' \"$2/body/body_000002.vtu\" && grep -q 'Name=\"Cf\"' \"$2/body/body_000002.vtu\" &&
+                        test $(ls \"$2/surface\" | grep -c '^cylinder_00000[0-2].csv$') -eq 3 &&
+                        head -1 \"$2/surface/cylinder_000002.csv\" | grep -qx 's,theta,x,y,Cp,Cf' &&
+                        sed -n 2p \"$2/surface/cylinder_000002.csv\" | grep -q '^0,0,' &&
+                        test -s \"$2/png/surface_000002.png\""
                  ${app} ${cases}/cylinder.toml ${work}/series)
 
 # summary.json says how much of the wall time went into writing: frames were written,

@@ -354,6 +354,39 @@ TEST_CASE("body outlines are closed polylines with their normals and names", "[v
     }
   }
   CHECK(time_value(grid) == 0.75);
+  CHECK(grid->GetPointData()->GetAbstractArray("Cp") == nullptr); // none given, none written
+}
+
+TEST_CASE("body outlines carry pressure, Cp and Cf node by node when the frame has them", "[vtk]") {
+  ScratchFolder dir;
+  OutlineFrame frame;
+  frame.names = {"a", "b"};
+  frame.nodes = {{{0, 0}, {1, 0}, {0, 1}}, {{3, 0}, {4, 0}}};
+  frame.normals = {{{0, -1}, {1, 0}, {-1, 0}}, {{0, 1}, {0, -1}}};
+  frame.pressure = {{1.0, 2.0, 3.0}, {4.0, 5.0}};
+  frame.Cp = {{-1.5, 0.25, 1.0}, {std::nan(""), 0.5}};
+  frame.Cf = {{0.01, 0.02, 0.03}, {0.04, 0.05}};
+  VtkSeries series(dir.path, "body");
+  series.write(frame);
+  const auto grid = read_vtu(dir.path / "body" / "body_000000.vtu");
+  for (const auto& [name, values] :
+       {std::pair<const char*, const std::vector<std::vector<double>>*>{"pressure",
+                                                                        &frame.pressure},
+        {"Cp", &frame.Cp},
+        {"Cf", &frame.Cf}}) {
+    INFO(name);
+    auto* array = vtkDoubleArray::SafeDownCast(grid->GetPointData()->GetAbstractArray(name));
+    REQUIRE(array != nullptr);
+    REQUIRE(array->GetNumberOfTuples() == 5);
+    vtkIdType id = 0;
+    for (const std::vector<double>& body : *values)
+      for (const double v : body) {
+        const double read = array->GetValue(id++);
+        CHECK(((std::isnan(v) && std::isnan(read)) || read == v));
+      }
+  }
+  frame.Cf[1].pop_back();
+  CHECK_THROWS_WITH(series.write(frame), Catch::Contains("one value per node of every body"));
 }
 
 TEST_CASE("the .pvd lists every file with its time, in order, relative to itself", "[vtk]") {
@@ -393,7 +426,10 @@ TEST_CASE("files appear whole: no temporary file is left behind after a write", 
     body.write(OutlineFrame{0.1 * static_cast<double>(i),
                             {"square"},
                             {{{0, 0}, {1, 0}, {1, 1}, {0, 1}}},
-                            {{{0, -1}, {1, 0}, {0, 1}, {-1, 0}}}});
+                            {{{0, -1}, {1, 0}, {0, 1}, {-1, 0}}},
+                            {},
+                            {},
+                            {}});
     expected.insert("particles.pvd");
     expected.insert("body.pvd");
     expected.insert(fs::relative(particles.file_path(i), dir.path).string());

@@ -9,6 +9,7 @@ add_executable(render_tests
   test_chart.cpp
   test_colours_and_layout.cpp
   test_errors.cpp
+  test_field_pictures.cpp
   test_ledger_plots.cpp
   test_particle_pictures.cpp
   test_timing.cpp)

@@ -56,3 +56,28 @@ TEST_CASE("chart: series of unequal x ranges and an empty series", "[render][cha
   CHECK(count_near(image, series_colour(0), 8) > 100);
   CHECK(count_near(image, series_colour(1), 8) > 100);
 }
+
+// The ledger's energy.png had its legend over the end of W_bf: five curves that all end
+// at the top right, where the legend used to stand, and one that fills the top left.
+// Every curve must still show in the last tenth of the plot's width.
+TEST_CASE("chart: the legend hides no curve", "[render][chart]") {
+  ScratchFolder folder;
+  std::vector<Series> series(6);
+  for (std::size_t s = 0; s < series.size(); ++s) {
+    series[s].name = "W_" + std::to_string(s) + " (a long name, as the ledger's are)";
+    for (int k = 0; k <= 200; ++k) {
+      const double t = 0.05 * k;
+      series[s].x.push_back(t);
+      series[s].y.push_back(s == 5 ? 10.0 - t : t * (1.0 - 0.05 * static_cast<double>(s)));
+    }
+  }
+  const std::string path = folder.file("energy.png");
+  render_chart_png(path, "energy", "t U/D [-]", "energy [J/m]", series, 1200, 600);
+  const auto image = read_png(path);
+  const dsph::render::detail::PixelRect right_end{0.86 * image.width, 0.0, 0.95 * image.width,
+                                                  static_cast<double>(image.height)};
+  for (std::size_t s = 0; s < series.size(); ++s) {
+    INFO("series " << s);
+    CHECK(count_near(image, series_colour(s), 8, right_end) > 60);
+  }
+}
