@@ -39,6 +39,15 @@ struct Domain {
       w += L;
     return w < hi[a] ? w : lo[a];
   }
+
+  // What to add to x, along each periodic axis, to bring it into the box (0 along the
+  // others): the shift that draws a body whose reference point is x where its fluid is.
+  Vec image_shift(const Vec& x) const {
+    Vec shift = Vec::Zero();
+    for (int a = 0; a < dim; ++a)
+      shift[a] = wrap(a, x[a]) - x[a];
+    return shift;
+  }
 };
 
 } // namespace dsph

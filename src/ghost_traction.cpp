@@ -25,7 +25,7 @@ std::vector<Vec> viscous_traction(const SchemeParameters& scheme, const Neighbou
   std::vector<Vec> force(n, Vec::Zero());
   if (n == 0)
     return force;
-  const WendlandC2 spread(*std::max_element(lengths.begin(), lengths.end()));
+  const WendlandC2 spread(std::max(kernel.h(), *std::max_element(lengths.begin(), lengths.end())));
   std::vector<double> weight(n);
   for (std::size_t j = 0; j < ghosts.size(); ++j) {
     if (ghosts.solid[j] != solid)

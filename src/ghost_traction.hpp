@@ -29,8 +29,11 @@ namespace dsph {
 
 // Each ghost's force is shared among the stations within 2 s of its surface point (the
 // midpoint of the ghost and its mirror node) with weights W_s(distance), W the Wendland
-// kernel of smoothing length s = the longest of `lengths`, and normalised, so that no
-// force is lost; a ghost with no station that near goes whole to the nearest one.
+// kernel of smoothing length s = the larger of h and the longest of `lengths`, and
+// normalised, so that no force is lost; a ghost with no station that near goes whole to
+// the nearest one. Shared over the nodes alone (s = the node spacing, D/dx = 20) the
+// lattice of the ghosts shows through: Cf jumps by a third from node to node; over h it
+// reads as a smooth curve, as the kernel sums it comes from are smooth on that scale.
 // fluid_grid holds the fluid positions of `fields`, with p and V; the ghosts hold
 // u_V and V of the same state; sight_planes are GhostParticles::sight_planes.
 // Returns the traction of the fluid on the solid at each station [Pa = N/m^2 per unit

@@ -97,3 +97,15 @@ TEST_CASE("Minimum-image displacement is exactly antisymmetric") {
     CHECK(d.displacement(0, a, b) == -d.displacement(0, b, a));
   }
 }
+
+// A body carried out through a periodic side is drawn where its fluid is: the shift
+// brings its reference point back into the box by whole periods, along periodic axes
+// only.
+TEST_CASE("Domain::image_shift brings a point into the box by whole periods") {
+  const Domain d{{0.0, -1.0}, {20.0, 4.0}, {true, false}};
+  const Vec shift = d.image_shift(Vec(31.5, 7.0));
+  CHECK(shift[0] == Approx(-20.0));
+  CHECK(shift[1] == 0.0);
+  CHECK(d.image_shift(Vec(-0.5, 0.0))[0] == Approx(20.0));
+  CHECK(d.image_shift(Vec(3.0, 0.0)).norm() == 0.0);
+}

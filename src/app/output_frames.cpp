@@ -70,10 +70,12 @@ io::OutlineFrame outline_frame(const Simulation& sim) {
     if (s.is_walls() || s.node_position.size() < 2)
       continue;
     frame.names.push_back(s.name);
+    // Along a periodic axis the body is drawn where its fluid is, in the tank.
+    const Vec centre = s.reference_point + states[k].position;
+    const Vec shift = sim.case_data().domain.image_shift(centre);
     std::vector<std::array<double, 2>> nodes, normals;
     for (std::size_t n = 0; n < s.node_position.size(); ++n) {
-      const Vec x =
-          s.reference_point + states[k].position + rotate(states[k].angle, s.node_position[n]);
+      const Vec x = centre + shift + rotate(states[k].angle, s.node_position[n]);
       const Vec v = rotate(states[k].angle, s.node_normal[n]);
       nodes.push_back({x[0], x[1]});
       normals.push_back({v[0], v[1]});

@@ -28,6 +28,7 @@ std::vector<SurfaceTable> surface_tables(const Simulation& sim) {
     const std::size_t n = surface.node.size();
     const Vec centre = solid.reference_point + states[k].position;
     const Vec e = drag_direction(solid);
+    const Vec shift = c.domain.image_shift(centre); // where the fluid is (outline_frame)
     SurfaceTable t;
     t.body = solid.name;
     t.time = sim.time();
@@ -48,8 +49,8 @@ std::vector<SurfaceTable> surface_tables(const Simulation& sim) {
       if (theta < 0.0)
         theta += 360.0;
       t.theta.push_back(theta);
-      t.x.push_back(surface.node[i][0]);
-      t.y.push_back(surface.node[i][1]);
+      t.x.push_back(surface.node[i][0] + shift[0]);
+      t.y.push_back(surface.node[i][1] + shift[1]);
       t.pressure.push_back(surface.stress[i].pressure);
       t.tau.push_back(surface.stress[i].shear);
       t.Cp.push_back((surface.stress[i].pressure - c.fluid.p_background) / q);

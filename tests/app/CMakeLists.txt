@@ -127,6 +127,14 @@ add_test(NAME "app: run writes ParaView series of particles and bodies, and the 
                         test -s \"$2/png/surface_000002.png\""
                  ${app} ${cases}/cylinder.toml ${work}/series)
 
+# A body carried through a periodic side: the wake case's cylinder started 1.5 D before
+# the side x = 20 crosses it at tU/D ~ 1.5 and goes on; its outline and surface files are
+# drawn where its fluid is (centre 20.5 - 20 = 0.5 at tU/D = 2.5, front node at x = 1).
+add_test(NAME "app: a body crosses a periodic side and its surface files follow it"
+         COMMAND sh -c "rm -rf \"$2\" && \"$0\" run \"$1\" --set resolution.D_over_dx=8 --set body[0].center=[18.5,2.5] --set time.end=2.5 --set time.vtu_every=2.5 --set time.png_every=0 --out \"$2\" > /dev/null &&
+                        awk -F, 'NR == 2 { ok = ($3 > 0.9 && $3 < 1.1) } END { exit !ok }' \"$2/surface/cylinder_000001.csv\""
+                 ${app} ${cases}/cylinder_wake.toml ${work}/periodic_body)
+
 # summary.json says how much of the wall time went into writing: frames were written,
 # so their time is positive, and the share lies in (0, 1).
 add_test(NAME "app: summary.json splits off the time spent writing outputs"
