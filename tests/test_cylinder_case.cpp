@@ -69,7 +69,7 @@ TEST_CASE("The moving cylinder of the paper runs to tU/D = 18 at D/dx = 20") {
        << drag_from_surface / drag_eq12 << " of eq. (12)'s (pressure "
        << surface_sum[0] / eq12_sum[0] << ", viscous " << surface_sum[1] / eq12_sum[1]
        << " of its parts); the largest difference at one sample " << 100 * worst_instant << " %");
-  // Measured: 1.067 (pressure 1.099, viscous 0.954: Cf keeps the ghosts' traction along
+  // Measured: 1.065 (pressure 1.099, viscous 0.946: Cf keeps the ghosts' traction along
   // the wall, eq. (12) also has a part across it). The issue asks for 2 %; the pressure
   // read a kernel length off the wall (surface_stress.hpp) is not yet that close: read at
   // 0.5, 0.75, 1 and 1.5 h off the wall its drag over tU/D in [2, 4] is 0.72, 0.94, 1.07
