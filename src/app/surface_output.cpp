@@ -52,14 +52,9 @@ std::vector<SurfaceTable> surface_tables(const Simulation& sim) {
       t.x.push_back(surface.node[i][0] + shift[0]);
       t.y.push_back(surface.node[i][1] + shift[1]);
       t.pressure.push_back(surface.stress[i].pressure);
-      t.tau.push_back(surface.stress[i].shear);
       t.Cp.push_back((surface.stress[i].pressure - c.fluid.p_background) / q);
       t.Cf.push_back(surface.stress[i].shear / q);
     }
-    const SurfaceForce f = surface_force(surface.normal, node_lengths(surface.node), surface.stress,
-                                         c.fluid.p_background);
-    t.force_pressure = f.pressure;
-    t.force_viscous = f.viscous;
     tables.push_back(std::move(t));
   }
   return tables;

@@ -20,15 +20,13 @@ Vec drag_direction(const Solid& s);
 // One body's nodes in the order of its outline (counter-clockwise). The front stagnation
 // point is the node farthest along e from the body's reference point; s runs from it
 // counter-clockwise [m], theta is the angle about the reference point from e,
-// counter-clockwise, in [0, 360) [deg]. tau is the fluid's traction along the outline's
-// counter-clockwise tangent [Pa]; Cp and Cf are NaN where no fluid is next to a node.
+// counter-clockwise, in [0, 360) [deg]. Cf is of the fluid's traction along the outline's
+// counter-clockwise tangent; Cp and Cf are NaN where no fluid is next to a node.
 struct SurfaceTable {
   std::string body;
   double time = 0.0;     // [s]
   std::size_t front = 0; // index of the front stagnation node
-  std::vector<double> s, theta, x, y, pressure, tau, Cp, Cf;
-  // The force of the fluid on the body from these distributions (surface_force) [N/m].
-  Vec force_pressure = Vec::Zero(), force_viscous = Vec::Zero();
+  std::vector<double> s, theta, x, y, pressure, Cp, Cf;
 };
 
 // Every body's table at the state of the last output_fields() call.
