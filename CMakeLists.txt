@@ -28,6 +28,7 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 add_subdirectory(src)
 if(NOT DELTASPH_CORE_ONLY)
+  add_subdirectory(decomposition)
   add_subdirectory(geometry)
   add_subdirectory(io)
   add_subdirectory(render)

@@ -41,6 +41,21 @@ public:
   // sorted(). A row gives one run, or two where it wraps across a periodic side.
   template <class F> void for_each_block_run(int cell, F&& f) const;
   std::int32_t cell_of(const Vec& x) const;
+  PerAxis<int> cells_per_axis() const { return ncell_; }
+
+  // The cells in square tiles of tile_side cells a side, numbered row by row (the last
+  // tile of a row or a column may be narrower): the unit of the fixed-order sums of a
+  // pass (neighbour_loop.hpp) and of a decomposition into boxes of tiles.
+  static constexpr int tile_side = 8;
+  PerAxis<int> tiles_per_axis() const {
+    return {(ncell_[0] + tile_side - 1) / tile_side, (ncell_[1] + tile_side - 1) / tile_side};
+  }
+  int tile_count() const { return tiles_per_axis()[0] * tiles_per_axis()[1]; }
+  int tile_of(int cell) const {
+    return (cell / ncell_[0]) / tile_side * tiles_per_axis()[0] + (cell % ncell_[0]) / tile_side;
+  }
+  // Calls f(c) for each cell c of the tile, row by row.
+  template <class F> void for_each_tile_cell(int tile, F&& f) const;
   // Point indices sorted by cell: the permutation that orders points by cell.
   const std::vector<std::int32_t>& sorted() const { return sorted_; }
 
@@ -108,6 +123,15 @@ template <class F> void NeighbourGrid::for_each_block_span(int cell, F&& f) cons
     if (hi >= nx) // cells 0 .. hi - nx, seen across the high side
       f(row, row + hi - nx + 1, domain_.length(0), sy);
   }
+}
+
+template <class F> void NeighbourGrid::for_each_tile_cell(int tile, F&& f) const {
+  const int tx = tiles_per_axis()[0];
+  const int x0 = tile % tx * tile_side, y0 = tile / tx * tile_side;
+  const int x1 = std::min(x0 + tile_side, ncell_[0]), y1 = std::min(y0 + tile_side, ncell_[1]);
+  for (int cy = y0; cy < y1; ++cy)
+    for (int cx = x0; cx < x1; ++cx)
+      f(cy * ncell_[0] + cx);
 }
 
 template <class F> void NeighbourGrid::for_each_block_cell(int cell, F&& f) const {

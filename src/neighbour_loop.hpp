@@ -1,5 +1,5 @@
 // The one loop over particles and their neighbours that every pass uses: cells in
-// fixed chunks (deterministic sums), the block of cells around each cell gathered
+// fixed tiles (deterministic sums), the block of cells around each cell gathered
 // once into contiguous arrays, and for each particle the list of its neighbours.
 #pragma once
 
@@ -67,14 +67,14 @@ private:
 
 // The neighbour lists found by one pass over a grid, kept for the next pass over the
 // same points (the density gradient records them, the right-hand side replays them):
-// per chunk of cells, for each particle a mask over the slots of its cell's fluid
+// per tile of cells, for each particle a mask over the slots of its cell's fluid
 // block and one over its ghost block, one bit per slot (about 18 bytes a particle
 // for the 100 or so points of a fluid block, 2 words, and 1/8 spare).
 class NeighbourLists {
 public:
   enum class Use { search, record, replay };
 
-  // Starts a record over `grid` and the ghosts' grid (may be null), in `chunks` chunks.
+  // Starts a record over `grid` and the ghosts' grid (may be null), in `chunks` tiles.
   void start_record(const NeighbourGrid& grid, const NeighbourGrid* ghosts, std::size_t chunks) {
     chunk_.resize(chunks);
     recorded_ = {&grid, grid.builds(), ghosts, ghosts ? ghosts->builds() : 0};
@@ -113,46 +113,46 @@ struct OtherPoints {
   const double* plane = nullptr;
 };
 
-// Calls body(i, fluid_neighbours, ghost_neighbours, partial) for every point i of
-// `grid`, cell by cell, with its neighbours among the points of `grid` and of
-// `ghosts`; `partial` holds `slots` doubles, and the partial sums are added in a fixed
-// order, so the result is the same for any thread count. With Use::record the lists
-// are kept in `lists`; Use::replay reads them back where they were recorded over the
-// same grids as built now (and searches otherwise). The points must not have moved
-// since the grids were built.
+// Calls body(i, fluid_neighbours, ghost_neighbours, partial) for every point i in the
+// given tiles of `grid` (NeighbourGrid::tile_side; all of them without `tiles`), cell by
+// cell, with its neighbours among the points of `grid` and of `ghosts`. Returns one
+// partial a tile (`slots` doubles each, zeroed, in the order of `tiles`), whatever thread
+// filled it. With Use::record the lists are kept in `lists`, per tile; Use::replay reads
+// them back where they were recorded over the same grids as built now (and searches
+// otherwise). The points must not have moved since the grids were built.
 template <class Body>
-std::vector<double> for_each_particle(const NeighbourGrid& grid, const PerAxis<const double*>& r,
-                                      const OtherPoints& ghosts, NeighbourLists* lists,
-                                      NeighbourLists::Use use, std::size_t slots, Body&& body) {
+std::vector<double> tile_partials(const NeighbourGrid& grid, const PerAxis<const double*>& r,
+                                  const OtherPoints& ghosts, NeighbourLists* lists,
+                                  NeighbourLists::Use use, std::size_t slots,
+                                  const std::vector<int>* tiles, Body&& body) {
   using Use = NeighbourLists::Use;
-  constexpr std::ptrdiff_t cells_per_chunk = 64;
-  const std::ptrdiff_t cells = static_cast<std::ptrdiff_t>(grid.cell_count());
   const double support2 = grid.support() * grid.support();
   if (!lists || (use == Use::replay && !lists->recorded_over(grid, ghosts.grid)))
     use = Use::search;
   if (use == Use::record)
-    lists->start_record(grid, ghosts.grid,
-                        static_cast<std::size_t>((cells + cells_per_chunk - 1) / cells_per_chunk));
-  return deterministic_sum(
-      cells, slots,
-      [&](std::ptrdiff_t begin, std::ptrdiff_t end, double* partial) {
-        // Kept per thread between chunks and passes: no allocation in a step once warm.
+    lists->start_record(grid, ghosts.grid, static_cast<std::size_t>(grid.tile_count()));
+  const std::ptrdiff_t count = tiles ? static_cast<std::ptrdiff_t>(tiles->size())
+                                     : static_cast<std::ptrdiff_t>(grid.tile_count());
+  return chunk_partials(
+      count, slots,
+      [&](std::ptrdiff_t begin, std::ptrdiff_t, double* partial) {
+        const int tile =
+            tiles ? (*tiles)[static_cast<std::size_t>(begin)] : static_cast<int>(begin);
+        // Kept per thread between tiles and passes: no allocation in a step once warm.
         thread_local CellBlock block, ghost_block;
         thread_local NeighbourList list, ghost_list;
-        // The chunk's record: written from its start by a record (its size only grows,
+        // The tile's record: written from its start by a record (its size only grows,
         // so a warm record allocates nothing), read from its start by a replay.
         std::vector<std::uint64_t>* kept =
-            use == Use::search ? nullptr
-                               : &lists->chunk(static_cast<std::size_t>(begin / cells_per_chunk));
+            use == Use::search ? nullptr : &lists->chunk(static_cast<std::size_t>(tile));
         std::size_t used = 0;
-        for (std::ptrdiff_t c = begin; c < end; ++c) {
-          const auto [first, last] = grid.cell_range(static_cast<int>(c));
+        grid.for_each_tile_cell(tile, [&](int c) {
+          const auto [first, last] = grid.cell_range(c);
           if (first == last)
-            continue;
-          block.gather(grid, static_cast<int>(c), r);
+            return;
+          block.gather(grid, c, r);
           if (ghosts.grid)
-            ghost_block.gather(*ghosts.grid, static_cast<int>(c), ghosts.r,
-                               ghosts.plane ? &ghosts : nullptr);
+            ghost_block.gather(*ghosts.grid, c, ghosts.r, ghosts.plane ? &ghosts : nullptr);
           else
             ghost_block.clear();
           const std::size_t fluid_words = block.mask_words();
@@ -186,9 +186,19 @@ std::vector<double> for_each_particle(const NeighbourGrid& grid, const PerAxis<c
             }
             body(i, list, ghost_list, partial);
           }
-        }
+        });
       },
-      cells_per_chunk);
+      1);
+}
+
+// The loop over every tile, its partials added in tile order: the result is the same
+// for any thread count.
+template <class Body>
+std::vector<double> for_each_particle(const NeighbourGrid& grid, const PerAxis<const double*>& r,
+                                      const OtherPoints& ghosts, NeighbourLists* lists,
+                                      NeighbourLists::Use use, std::size_t slots, Body&& body) {
+  return sum_in_order(
+      tile_partials(grid, r, ghosts, lists, use, slots, nullptr, std::forward<Body>(body)), slots);
 }
 
 // The same loop with a fresh search for every particle.

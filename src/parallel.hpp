@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 namespace dsph {
@@ -19,21 +20,34 @@ template <class Body> void parallel_for(std::ptrdiff_t n, Body&& body) {
 }
 
 // Loop over [0, n) in chunks of fixed size; `body(begin, end, partial)` adds the
-// chunk's contributions to `partial` (`slots` doubles, zeroed). The chunk partials are
-// then added in chunk order, so the result is bitwise the same for any thread count.
+// chunk's contributions to `partial` (`slots` doubles, zeroed). Returns the partials,
+// chunk after chunk (`slots` doubles each), whatever thread computed them.
 template <class Body>
-std::vector<double> deterministic_sum(std::ptrdiff_t n, std::size_t slots, Body&& body,
-                                      std::ptrdiff_t chunk = 1024) {
+std::vector<double> chunk_partials(std::ptrdiff_t n, std::size_t slots, Body&& body,
+                                   std::ptrdiff_t chunk = 1024) {
   const std::ptrdiff_t chunks = (n + chunk - 1) / chunk;
   std::vector<double> partial(static_cast<std::size_t>(chunks) * slots, 0.0);
 #pragma omp parallel for schedule(dynamic, 4)
   for (std::ptrdiff_t c = 0; c < chunks; ++c)
     body(c * chunk, std::min(n, (c + 1) * chunk), partial.data() + c * slots);
+  return partial;
+}
+
+// The partials (`slots` doubles each) added one after the other, in their order.
+inline std::vector<double> sum_in_order(const std::vector<double>& partials, std::size_t slots) {
   std::vector<double> total(slots, 0.0);
-  for (std::ptrdiff_t c = 0; c < chunks; ++c)
+  for (std::size_t c = 0; slots > 0 && c < partials.size() / slots; ++c)
     for (std::size_t k = 0; k < slots; ++k)
-      total[k] += partial[c * slots + k];
+      total[k] += partials[c * slots + k];
   return total;
+}
+
+// The chunks' partials added in chunk order: the result is bitwise the same for any
+// thread count.
+template <class Body>
+std::vector<double> deterministic_sum(std::ptrdiff_t n, std::size_t slots, Body&& body,
+                                      std::ptrdiff_t chunk = 1024) {
+  return sum_in_order(chunk_partials(n, slots, std::forward<Body>(body), chunk), slots);
 }
 
 } // namespace dsph

@@ -44,7 +44,7 @@ if(NOT DELTASPH_SANITIZE AND NOT DELTASPH_CORE_ONLY)
 endif()
 
 if(NOT DELTASPH_CORE_ONLY)
-  foreach(sub io io_vtk io_hdf5 geometry render app)
+  foreach(sub io io_vtk io_hdf5 geometry render app decomposition)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
       add_subdirectory(${sub})
     endif()

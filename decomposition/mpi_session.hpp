@@ -1,0 +1,25 @@
+// MPI started and finished once per process, and where this process stands in
+// MPI_COMM_WORLD. The only header of the decomposition layer that names MPI's types is
+// the .cpp files'; the rest of the code sees ranks as ints.
+#pragma once
+
+namespace dsph::decomposition {
+
+class MpiSession {
+public:
+  // MPI_Init_thread with MPI_THREAD_FUNNELED: OpenMP threads run inside each rank, only
+  // the main thread calls MPI.
+  MpiSession(int& argc, char**& argv);
+  ~MpiSession();
+  MpiSession(const MpiSession&) = delete;
+  MpiSession& operator=(const MpiSession&) = delete;
+};
+
+int world_rank();
+int world_size();
+// The sum over the ranks of a count, on every rank.
+long sum_over_ranks(long value);
+// Ends every rank of the job at once, with this status.
+[[noreturn]] void abort_all(int status);
+
+} // namespace dsph::decomposition

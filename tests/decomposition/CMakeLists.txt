@@ -1,0 +1,17 @@
+# The decomposition layer: the partition and the halo against brute force (one process),
+# and the MPI layer under mpirun with 2 and 3 ranks, one thread a rank.
+add_executable(decomposition_tests ../main.cpp test_tile_partition.cpp test_halo_plan.cpp)
+target_link_libraries(decomposition_tests PRIVATE deltasph_partition Catch2::Catch2)
+catch_discover_tests(decomposition_tests TEST_PREFIX "decomposition: ")
+
+if(TARGET deltasph_decomposition)
+  add_executable(decomposition_mpi_tests mpi_main.cpp test_distributed_pass.cpp)
+  target_link_libraries(decomposition_mpi_tests PRIVATE deltasph_decomposition Catch2::Catch2)
+  foreach(ranks 2 3)
+    add_test(NAME "decomposition: MPI, ${ranks} ranks"
+             COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe --allow-run-as-root
+                     ${MPIEXEC_NUMPROC_FLAG} ${ranks} $<TARGET_FILE:decomposition_mpi_tests>)
+    set_tests_properties("decomposition: MPI, ${ranks} ranks" PROPERTIES
+      TIMEOUT 300 PROCESSORS 2 ENVIRONMENT "OMP_NUM_THREADS=1")
+  endforeach()
+endif()
