@@ -44,7 +44,8 @@ StagePowers compute_fluid_rhs(const SchemeParameters& scheme, const NeighbourGri
                               const StateView<const double>& y, const double* mass,
                               const FluidFields& fields, const OtherPoints& ghost_points,
                               const GhostParticles& ghosts, std::size_t solid_count,
-                              const StateView<double>& dydt, NeighbourLists* lists) {
+                              const StateView<double>& dydt, NeighbourLists* lists,
+                              const std::int32_t* home_tile) {
   const WendlandC2 kernel = scheme.kernel;
   const PerAxis<const double*> r{fields.position[0].data(), fields.position[1].data()};
   const double* ux = y.u[0];
@@ -64,8 +65,9 @@ StagePowers compute_fluid_rhs(const SchemeParameters& scheme, const NeighbourGri
   const double* shift_y = shifting ? fields.shift_velocity[1].data() : nullptr;
   const std::size_t slots = kFluidSlots + kSolidSlots * solid_count;
 
-  const auto sums = for_each_particle(
+  const std::vector<double> partials = tile_partials(
       grid, r, ghost_points, lists, NeighbourLists::Use::replay, slots,
+      HomeTiles{home_tile, nullptr},
       [&](std::int32_t i, const NeighbourList& fluid, const NeighbourList& ghost, double* power) {
         const Vec ui(ux[i], uy[i]);
         const double rho_i = rho[i], p_i = p[i], V_i = V[i];
@@ -149,6 +151,7 @@ StagePowers compute_fluid_rhs(const SchemeParameters& scheme, const NeighbourGri
         power[kPV] += -0.5 * mu * V_i * sum.dissipation;                         // eq. (16)
         power[kPdelta] += delta_coefficient * p_i / rho_i * sum.diffusion * V_i; // eq. (16)
       });
+  const std::vector<double> sums = sum_in_order(partials, slots);
 
   StagePowers powers;
   powers.dEM_dt = sums[kEM];

@@ -17,11 +17,14 @@ namespace dsph {
 // for the fluid particles of `grid`; fields must hold pressure, volume and density
 // gradient, and the ghosts (of solid_count solids) their extended fields. With
 // `lists`, the neighbour lists kept by compute_density_gradient over the same grid
-// and ghosts are read instead of searched again.
+// and ghosts are read instead of searched again. With `home_tile` (per particle, see
+// neighbour_loop.hpp's HomeTiles) the powers are summed per home tile, else per tile of
+// each particle's cell now.
 StagePowers compute_fluid_rhs(const SchemeParameters& scheme, const NeighbourGrid& grid,
                               const StateView<const double>& y, const double* mass,
                               const FluidFields& fields, const OtherPoints& ghost_points,
                               const GhostParticles& ghosts, std::size_t solid_count,
-                              const StateView<double>& dydt, NeighbourLists* lists = nullptr);
+                              const StateView<double>& dydt, NeighbourLists* lists = nullptr,
+                              const std::int32_t* home_tile = nullptr);
 
 } // namespace dsph

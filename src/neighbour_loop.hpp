@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdint>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -113,82 +114,130 @@ struct OtherPoints {
   const double* plane = nullptr;
 };
 
-// Calls body(i, fluid_neighbours, ghost_neighbours, partial) for every point i in the
-// given tiles of `grid` (NeighbourGrid::tile_side; all of them without `tiles`), cell by
-// cell, with its neighbours among the points of `grid` and of `ghosts`. Returns one
-// partial a tile (`slots` doubles each, zeroed, in the order of `tiles`), whatever thread
-// filled it. With Use::record the lists are kept in `lists`, per tile; Use::replay reads
-// them back where they were recorded over the same grids as built now (and searches
-// otherwise). The points must not have moved since the grids were built.
+// Which points a pass computes, and the tile whose partial each one's contributions go
+// to: its home tile, the tile of its cell when the particles were last sorted (at the
+// step's start), which a rank owns for the whole step. The partials then do not depend
+// on which cell a particle has moved into since, so a decomposition can add them up as
+// one process does.
+struct HomeTiles {
+  // Per point: its home tile, or < 0 for a point not computed here (a halo's); null:
+  // every point is computed and its home tile is that of its cell now.
+  const std::int32_t* of_point = nullptr;
+  // The home tiles whose partials are returned, ascending; null: every tile of the grid.
+  const std::vector<int>* tiles = nullptr;
+};
+
+// Calls body(i, fluid_neighbours, ghost_neighbours, partial) for every point i of `grid`
+// that `home` computes, tile by tile and cell by cell, with its neighbours among the
+// points of `grid` and of `ghosts`; `partial` is that of i's home tile. Returns one
+// partial (`slots` doubles) a home tile, in the order of home.tiles (or of the grid's
+// tiles): each is the sum, tile after tile in the grid's order, of what the tile's
+// points added to it, so it is the same for any thread count and any decomposition
+// that visits the same points. With Use::record the lists are kept in `lists`, per
+// tile; Use::replay reads them back where they were recorded over the same grids as
+// built now (and searches otherwise). The points must not have moved since the grids
+// were built.
 template <class Body>
 std::vector<double> tile_partials(const NeighbourGrid& grid, const PerAxis<const double*>& r,
                                   const OtherPoints& ghosts, NeighbourLists* lists,
-                                  NeighbourLists::Use use, std::size_t slots,
-                                  const std::vector<int>* tiles, Body&& body) {
+                                  NeighbourLists::Use use, std::size_t slots, const HomeTiles& home,
+                                  Body&& body) {
   using Use = NeighbourLists::Use;
   const double support2 = grid.support() * grid.support();
+  const int tiles = grid.tile_count();
   if (!lists || (use == Use::replay && !lists->recorded_over(grid, ghosts.grid)))
     use = Use::search;
   if (use == Use::record)
-    lists->start_record(grid, ghosts.grid, static_cast<std::size_t>(grid.tile_count()));
-  const std::ptrdiff_t count = tiles ? static_cast<std::ptrdiff_t>(tiles->size())
-                                     : static_cast<std::ptrdiff_t>(grid.tile_count());
-  return chunk_partials(
-      count, slots,
-      [&](std::ptrdiff_t begin, std::ptrdiff_t, double* partial) {
-        const int tile =
-            tiles ? (*tiles)[static_cast<std::size_t>(begin)] : static_cast<int>(begin);
-        // Kept per thread between tiles and passes: no allocation in a step once warm.
-        thread_local CellBlock block, ghost_block;
-        thread_local NeighbourList list, ghost_list;
-        // The tile's record: written from its start by a record (its size only grows,
-        // so a warm record allocates nothing), read from its start by a replay.
-        std::vector<std::uint64_t>* kept =
-            use == Use::search ? nullptr : &lists->chunk(static_cast<std::size_t>(tile));
-        std::size_t used = 0;
-        grid.for_each_tile_cell(tile, [&](int c) {
-          const auto [first, last] = grid.cell_range(c);
-          if (first == last)
-            return;
-          block.gather(grid, c, r);
-          if (ghosts.grid)
-            ghost_block.gather(*ghosts.grid, c, ghosts.r, ghosts.plane ? &ghosts : nullptr);
-          else
-            ghost_block.clear();
-          const std::size_t fluid_words = block.mask_words();
-          const std::size_t ghost_words = ghost_block.mask_words();
+    lists->start_record(grid, ghosts.grid, static_cast<std::size_t>(tiles));
+  // Each tile's additions, as records of [home tile, slots...], in the order they opened.
+  std::vector<std::vector<double>> added(static_cast<std::size_t>(slots > 0 ? tiles : 0));
+  parallel_for_dynamic(tiles, [&](std::ptrdiff_t t) {
+    const int tile = static_cast<int>(t);
+    // Kept per thread between tiles and passes: no allocation in a step once warm.
+    thread_local CellBlock block, ghost_block;
+    thread_local NeighbourList list, ghost_list;
+    // The tile's record: written from its start by a record (its size only grows, so a
+    // warm record allocates nothing), read from its start by a replay.
+    std::vector<std::uint64_t>* kept =
+        use == Use::search ? nullptr : &lists->chunk(static_cast<std::size_t>(tile));
+    std::size_t used = 0;
+    std::vector<double>* records = slots > 0 ? &added[tile] : nullptr;
+    std::size_t open = 0; // the record last added to
+    grid.for_each_tile_cell(tile, [&](int c) {
+      const auto [first, last] = grid.cell_range(c);
+      if (first == last)
+        return;
+      block.gather(grid, c, r);
+      if (ghosts.grid)
+        ghost_block.gather(*ghosts.grid, c, ghosts.r, ghosts.plane ? &ghosts : nullptr);
+      else
+        ghost_block.clear();
+      const std::size_t fluid_words = block.mask_words();
+      const std::size_t ghost_words = ghost_block.mask_words();
+      if (use == Use::record) {
+        const std::size_t need =
+            used + static_cast<std::size_t>(last - first) * (fluid_words + ghost_words);
+        if (kept->size() < need) {
+          // Exact capacity (a plain resize would double it): 1/8 over, once warm.
+          if (kept->capacity() < need)
+            kept->reserve(need + need / 8);
+          kept->resize(need);
+        }
+      }
+      for (std::int32_t k = first; k < last; ++k) {
+        const std::int32_t i = grid.sorted()[k];
+        const std::int32_t home_tile = home.of_point ? home.of_point[i] : tile;
+        if (use == Use::replay) {
+          block.listed_neighbours(r[0][i], r[1][i], kept->data() + used, list);
+          used += fluid_words;
+          ghost_block.listed_neighbours(r[0][i], r[1][i], kept->data() + used, ghost_list);
+          used += ghost_words;
+        } else {
+          block.neighbours_of(r[0][i], r[1][i], support2, list);
+          ghost_block.neighbours_of(r[0][i], r[1][i], support2, ghost_list);
           if (use == Use::record) {
-            const std::size_t need =
-                used + static_cast<std::size_t>(last - first) * (fluid_words + ghost_words);
-            if (kept->size() < need) {
-              // Exact capacity (a plain resize would double it): 1/8 over, once warm.
-              if (kept->capacity() < need)
-                kept->reserve(need + need / 8);
-              kept->resize(need);
+            CellBlock::mark(list, fluid_words, kept->data() + used);
+            used += fluid_words;
+            CellBlock::mark(ghost_list, ghost_words, kept->data() + used);
+            used += ghost_words;
+          }
+        }
+        if (home_tile < 0)
+          continue;
+        double* partial = nullptr;
+        if (records) {
+          if (records->empty() || (*records)[open] != home_tile) {
+            open = 0;
+            while (open < records->size() && (*records)[open] != home_tile)
+              open += 1 + slots;
+            if (open == records->size()) {
+              records->push_back(home_tile);
+              records->insert(records->end(), slots, 0.0);
             }
           }
-          for (std::int32_t k = first; k < last; ++k) {
-            const std::int32_t i = grid.sorted()[k];
-            if (use == Use::replay) {
-              block.listed_neighbours(r[0][i], r[1][i], kept->data() + used, list);
-              used += fluid_words;
-              ghost_block.listed_neighbours(r[0][i], r[1][i], kept->data() + used, ghost_list);
-              used += ghost_words;
-            } else {
-              block.neighbours_of(r[0][i], r[1][i], support2, list);
-              ghost_block.neighbours_of(r[0][i], r[1][i], support2, ghost_list);
-              if (use == Use::record) {
-                CellBlock::mark(list, fluid_words, kept->data() + used);
-                used += fluid_words;
-                CellBlock::mark(ghost_list, ghost_words, kept->data() + used);
-                used += ghost_words;
-              }
-            }
-            body(i, list, ghost_list, partial);
-          }
-        });
-      },
-      1);
+          partial = records->data() + open + 1;
+        }
+        body(i, list, ghost_list, partial);
+      }
+    });
+  });
+  // The home tiles' partials: their records added tile after tile.
+  const std::size_t count = home.tiles ? home.tiles->size() : static_cast<std::size_t>(tiles);
+  std::vector<double> partials(count * slots, 0.0);
+  if (slots == 0)
+    return partials;
+  std::vector<std::int32_t> index(static_cast<std::size_t>(tiles), -1);
+  for (std::size_t k = 0; k < count; ++k)
+    index[home.tiles ? (*home.tiles)[k] : static_cast<int>(k)] = static_cast<std::int32_t>(k);
+  for (const std::vector<double>& records : added)
+    for (std::size_t at = 0; at < records.size(); at += 1 + slots) {
+      const std::int32_t k = index[static_cast<std::size_t>(records[at])];
+      if (k < 0)
+        throw std::logic_error("tile_partials: a point's home tile is not among those returned");
+      for (std::size_t s = 0; s < slots; ++s)
+        partials[k * slots + s] += records[at + 1 + s];
+    }
+  return partials;
 }
 
 // The loop over every tile, its partials added in tile order: the result is the same
@@ -198,7 +247,8 @@ std::vector<double> for_each_particle(const NeighbourGrid& grid, const PerAxis<c
                                       const OtherPoints& ghosts, NeighbourLists* lists,
                                       NeighbourLists::Use use, std::size_t slots, Body&& body) {
   return sum_in_order(
-      tile_partials(grid, r, ghosts, lists, use, slots, nullptr, std::forward<Body>(body)), slots);
+      tile_partials(grid, r, ghosts, lists, use, slots, HomeTiles{}, std::forward<Body>(body)),
+      slots);
 }
 
 // The same loop with a fresh search for every particle.

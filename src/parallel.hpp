@@ -19,6 +19,13 @@ template <class Body> void parallel_for(std::ptrdiff_t n, Body&& body) {
     body(i);
 }
 
+// The same with iterations of uneven cost, handed out a few at a time.
+template <class Body> void parallel_for_dynamic(std::ptrdiff_t n, Body&& body) {
+#pragma omp parallel for schedule(dynamic, 4)
+  for (std::ptrdiff_t i = 0; i < n; ++i)
+    body(i);
+}
+
 // Loop over [0, n) in chunks of fixed size; `body(begin, end, partial)` adds the
 // chunk's contributions to `partial` (`slots` doubles, zeroed). Returns the partials,
 // chunk after chunk (`slots` doubles each), whatever thread computed them.

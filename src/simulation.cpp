@@ -99,7 +99,8 @@ void Simulation::evaluate(double t, const std::vector<double>& y_flat,
                            &neighbour_lists_);
   phases_.density_gradient += clock.lap();
   StagePowers powers = compute_fluid_rhs(scheme_, grid_, y, mass_.data(), fields_, ghost_points,
-                                         ghosts_, solids_.size(), dydt, &neighbour_lists_);
+                                         ghosts_, solids_.size(), dydt, &neighbour_lists_,
+                                         in_step_ ? home_tile_.data() : nullptr);
   phases_.rhs += clock.lap();
   if (layout_.trackers() > 0)
     tracker_interpolation_.velocity(
@@ -305,7 +306,7 @@ Simulation::Penetration Simulation::particles_inside_bodies(double grazing_depth
 
 std::size_t Simulation::memory_bytes() const {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  std::size_t total = bytes(y_) + bytes(mass_) + rk_.memory_bytes();
+  std::size_t total = bytes(y_) + bytes(mass_) + bytes(home_tile_) + rk_.memory_bytes();
   total += bytes(fields_.pressure) + bytes(fields_.volume);
   for (int a = 0; a < dim; ++a)
     total += bytes(fields_.position[a]) + bytes(fields_.density_gradient[a]) +
@@ -345,8 +346,12 @@ void Simulation::sort_by_cell() {
     sorted[k] = y_[k];
   y_.swap(sorted);
   sorted_mass_.resize(n);
-  for (std::size_t k = 0; k < n; ++k)
+  home_tile_.resize(n);
+  const PerAxis<const double*> x{fields_.position[0].data(), fields_.position[1].data()};
+  for (std::size_t k = 0; k < n; ++k) {
     sorted_mass_[k] = mass_[order[k]];
+    home_tile_[k] = grid_.tile_of(grid_.cell_of(Vec(x[0][order[k]], x[1][order[k]])));
+  }
   mass_.swap(sorted_mass_);
 }
 
@@ -356,11 +361,13 @@ void Simulation::step(bool sample_ledger) {
   sort_by_cell();
   phases_.sort += clock.lap();
   sample_this_step_ = sample_ledger;
+  in_step_ = true;
   const double dt = time_step_.dt;
   rk_.step(t_, dt, y_,
            [this](double t, const std::vector<double>& y, std::vector<double>& dydt, int s) {
              evaluate(t, y, dydt, s);
            });
+  in_step_ = false;
   sample_this_step_ = false;
   ++step_;
   t_ = step_ * dt; // no drift of the stage times over long runs

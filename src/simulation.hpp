@@ -182,6 +182,12 @@ private:
   TrackerInterpolation tracker_interpolation_;
   long tracker_projections_ = 0;
   std::vector<double> sorted_mass_;
+  // Each particle's tile at the step's sort by cell: the stages of a step sum their
+  // powers per home tile (neighbour_loop.hpp), as a rank that owns the tile through the
+  // step would. Evaluations outside a step (frames, rows) sum per tile of the cell now,
+  // so that a restart, which has no sort behind it, repeats them bit for bit.
+  std::vector<std::int32_t> home_tile_;
+  bool in_step_ = false;
   std::vector<RigidState> states_; // of each solid at the stage being evaluated
   OtherPoints ghost_points_;       // the ghost grid of the last evaluated stage
   OutputFields output_;

@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cstring>
 #include <map>
 #include <random>
@@ -168,4 +169,48 @@ TEST_CASE("Kept neighbour lists replay the search bit for bit, and go stale with
     const Seen moved = run_pass(grid, fluid, ghosts, &lists, NeighbourLists::Use::replay);
     CHECK(same_neighbours(moved, brute_force(d, support, fluid, ghost), false));
   }
+}
+
+TEST_CASE("A pass sums into each point's home tile and skips the points it does not compute") {
+  const Domain d{{0.0, 0.0}, {2.0, 1.0}, {true, false}};
+  const double support = 0.06;
+  NeighbourGrid grid(d, support, 2 * support);
+  const Points fluid = random_points(d, 3000, 21);
+  grid.build(fluid.view(), 3000);
+  // Home tiles as a rank holding tiles 3, 7 and 12 would see them: a point of another
+  // rank (a halo's) is not computed; the others' homes need not be their cells' tiles.
+  const std::vector<int> mine = {3, 7, 12};
+  std::vector<std::int32_t> home(3000);
+  for (std::size_t i = 0; i < home.size(); ++i)
+    home[i] = i % 4 == 0 ? -1 : mine[i % 3];
+  std::vector<double> expected(mine.size() * 2, 0.0);
+  std::vector<int> computed(3000, 0);
+  const std::vector<double> partials = tile_partials(
+      grid, fluid.view(), OtherPoints{}, nullptr, NeighbourLists::Use::search, 2,
+      HomeTiles{home.data(), &mine},
+      [&](std::int32_t i, const NeighbourList& list, const NeighbourList&, double* partial) {
+        ++computed[i];
+        partial[0] += 1.0;
+        partial[1] += static_cast<double>(list.size);
+      });
+  for (std::size_t i = 0; i < home.size(); ++i) {
+    CHECK(computed[i] == (home[i] < 0 ? 0 : 1));
+    if (home[i] < 0)
+      continue;
+    const std::size_t k =
+        static_cast<std::size_t>(std::find(mine.begin(), mine.end(), home[i]) - mine.begin());
+    expected[2 * k] += 1.0;
+    std::size_t neighbours = 0;
+    grid.for_each_neighbour(Vec(fluid.r[0][i], fluid.r[1][i]), fluid.view(),
+                            [&](std::int32_t, const Vec&, double) { ++neighbours; });
+    expected[2 * k + 1] += static_cast<double>(neighbours);
+  }
+  CHECK(partials == expected); // counts: exact in any order
+  // A home tile not among those returned is a caller's error.
+  const std::vector<int> fewer = {3, 7};
+  CHECK_THROWS_AS(tile_partials(grid, fluid.view(), OtherPoints{}, nullptr,
+                                NeighbourLists::Use::search, 2, HomeTiles{home.data(), &fewer},
+                                [](std::int32_t, const NeighbourList&, const NeighbourList&,
+                                   double* partial) { partial[0] += 1.0; }),
+                  std::logic_error);
 }

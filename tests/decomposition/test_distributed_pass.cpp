@@ -13,6 +13,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -80,11 +81,11 @@ struct Pass {
   std::vector<double> sum; // per point
   std::vector<double> partials;
 };
-Pass kernel_sums(const NeighbourGrid& grid, const Particles& p, const std::vector<int>* tiles) {
+Pass kernel_sums(const NeighbourGrid& grid, const Particles& p, const HomeTiles& home) {
   Pass pass;
   pass.sum.assign(p.size(), std::numeric_limits<double>::quiet_NaN());
   pass.partials = tile_partials(
-      grid, p.view(), OtherPoints{}, nullptr, NeighbourLists::Use::search, 2, tiles,
+      grid, p.view(), OtherPoints{}, nullptr, NeighbourLists::Use::search, 2, home,
       [&](std::int32_t i, const NeighbourList& list, const NeighbourList&, double* partial) {
         double s = 0.0;
         for (std::size_t n = 0; n < list.size; ++n) {
@@ -98,120 +99,172 @@ Pass kernel_sums(const NeighbourGrid& grid, const Particles& p, const std::vecto
   return pass;
 }
 
-// One process: sorted by cell (stably, from its current order) and the pass; the sums
-// by particle id and the total in tile order.
-struct Reference {
-  std::vector<double> sum_by_id;
-  std::vector<double> total;
-};
-Reference one_process(Particles& all) {
-  NeighbourGrid grid(tank, kernel.support(), pad);
-  grid.build(all.view(), all.size());
-  all = all.permuted(grid.sorted()); // the step's sort by cell
-  grid.build(all.view(), all.size());
-  const Pass pass = kernel_sums(grid, all, nullptr);
-  Reference ref;
-  ref.sum_by_id.resize(particle_count);
-  for (std::size_t i = 0; i < all.size(); ++i)
-    ref.sum_by_id[all.id[i]] = pass.sum[i];
-  ref.total = sum_in_order(pass.partials, 2);
-  return ref;
+std::vector<std::int32_t> tiles_of_cells(const NeighbourGrid& grid, const Particles& p) {
+  std::vector<std::int32_t> tile(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i)
+    tile[i] = grid.tile_of(grid.cell_of(Vec(p.r[0][i], p.r[1][i])));
+  return tile;
 }
 
-// This rank: its particles (in key order) sorted by cell and given their new keys, its
-// halo received in key order, the pass over its tiles. Returns the particles whose sum
-// differs from one process's, summed over the ranks; `total` the reduced tile partials.
-long distributed_mismatches(Particles& own, const TilePartition& partition, const HaloPlan& plan,
-                            const Reference& ref, std::vector<double>& total) {
-  const int rank = world_rank();
-  NeighbourGrid grid(tank, kernel.support(), pad);
-  grid.build(own.view(), own.size());
-  own.key = order_keys(grid);
-  own = own.permuted(grid.sorted());
-  std::vector<std::vector<double>> outgoing(static_cast<std::size_t>(world_size()));
-  for (std::size_t i = 0; i < own.size(); ++i) {
-    const auto [first, last] = plan.receivers(grid.cell_of(Vec(own.r[0][i], own.r[1][i])));
-    for (const int* r = first; r != last; ++r)
-      own.add_row(outgoing[*r], i);
+// One process. At a step's start: sorted by cell (stably, from the current order), each
+// particle's home tile noted. At a stage: the pass, its sums by particle id and the total
+// of the home tiles' partials in tile order.
+struct OneProcess {
+  Particles all;
+  std::vector<std::int32_t> home;
+
+  void start_step() {
+    NeighbourGrid grid(tank, kernel.support(), pad);
+    grid.build(all.view(), all.size());
+    all = all.permuted(grid.sorted());
+    home = tiles_of_cells(grid, all);
   }
-  Particles local = own;
-  const Particles halo = Particles::from_rows(exchange_rows(outgoing, 4));
-  for (std::size_t i = 0; i < halo.size(); ++i)
-    local.add(halo.id[i], halo.key[i], halo.r[0][i], halo.r[1][i]);
-  local = local.permuted(key_order(local.key));
-  grid.build(local.view(), local.size());
-  const std::vector<int> tiles = partition.tiles_of(rank);
-  const Pass pass = kernel_sums(grid, local, &tiles);
-  long mismatches = 0, visited = 0;
-  for (std::size_t i = 0; i < local.size(); ++i) {
-    if (plan.owner_of(Vec(local.r[0][i], local.r[1][i])) != rank)
-      continue;
-    ++visited;
-    if (!(pass.sum[i] == ref.sum_by_id[local.id[i]]))
-      ++mismatches;
+  std::vector<double> sum_by_id, total;
+  void stage() {
+    NeighbourGrid grid(tank, kernel.support(), pad);
+    grid.build(all.view(), all.size());
+    const Pass pass = kernel_sums(grid, all, HomeTiles{home.data(), nullptr});
+    sum_by_id.assign(particle_count, 0.0);
+    for (std::size_t i = 0; i < all.size(); ++i)
+      sum_by_id[all.id[i]] = pass.sum[i];
+    total = sum_in_order(pass.partials, 2);
   }
-  CHECK(sum_over_ranks(visited) == particle_count); // each particle summed by one rank
-  total = sum_over_tiles(tiles, pass.partials, 2, grid.tile_count());
-  return sum_over_ranks(mismatches);
+};
+
+// This rank: its own particles, kept in key order.
+struct Rank {
+  const TilePartition& partition;
+  const HaloPlan& plan;
+  Particles own;
+  std::vector<std::int32_t> home;
+
+  // Sorted by cell, new keys (their places in one process's sorted order), home tiles.
+  void start_step() {
+    NeighbourGrid grid(tank, kernel.support(), pad);
+    grid.build(own.view(), own.size());
+    own.key = order_keys(grid);
+    own = own.permuted(grid.sorted());
+    home = tiles_of_cells(grid, own);
+  }
+  // The halo at the particles' positions now: each of its particles goes to every other
+  // rank whose box reaches its cell by the plan's width, and to the owner of the cell it
+  // has moved into. Then the pass over the points in key order, its own computed.
+  // Returns the particles whose sum differs from one process's (summed over the ranks)
+  // and in `total` the reduced partials.
+  long stage(const OneProcess& ref, std::vector<double>& total) {
+    const int rank = world_rank();
+    NeighbourGrid grid(tank, kernel.support(), pad);
+    std::vector<std::vector<double>> outgoing(static_cast<std::size_t>(world_size()));
+    for (std::size_t i = 0; i < own.size(); ++i) {
+      const int cell = grid.cell_of(Vec(own.r[0][i], own.r[1][i]));
+      const auto [first, last] = plan.receivers(cell);
+      for (const int* r = first; r != last; ++r)
+        if (*r != rank)
+          own.add_row(outgoing[*r], i);
+      if (plan.owner(cell) != rank && std::find(first, last, plan.owner(cell)) == last)
+        own.add_row(outgoing[plan.owner(cell)], i);
+    }
+    const Particles halo = Particles::from_rows(exchange_rows(outgoing, 4));
+    Particles local = own;
+    std::vector<std::int32_t> local_home = home;
+    for (std::size_t i = 0; i < halo.size(); ++i) {
+      local.add(halo.id[i], halo.key[i], halo.r[0][i], halo.r[1][i]);
+      local_home.push_back(-1);
+    }
+    const std::vector<std::int32_t> order = key_order(local.key);
+    local = local.permuted(order);
+    std::vector<std::int32_t> ordered_home;
+    for (std::int32_t i : order)
+      ordered_home.push_back(local_home[i]);
+    grid.build(local.view(), local.size());
+    const std::vector<int> tiles = partition.tiles_of(rank);
+    const Pass pass = kernel_sums(grid, local, HomeTiles{ordered_home.data(), &tiles});
+    long mismatches = 0, visited = 0;
+    for (std::size_t i = 0; i < local.size(); ++i) {
+      if (ordered_home[i] < 0)
+        continue;
+      ++visited;
+      if (!(pass.sum[i] == ref.sum_by_id[local.id[i]]))
+        ++mismatches;
+    }
+    CHECK(sum_over_ranks(visited) == particle_count); // each particle summed by one rank
+    total = sum_over_tiles(tiles, pass.partials, 2, grid.tile_count());
+    return sum_over_ranks(mismatches);
+  }
+  // Each particle to the rank that owns its cell now, arriving in key order.
+  long migrate() {
+    std::vector<std::vector<double>> leaving(static_cast<std::size_t>(world_size()));
+    long migrated = 0;
+    for (std::size_t i = 0; i < own.size(); ++i) {
+      const int to = plan.owner_of(Vec(own.r[0][i], own.r[1][i]));
+      migrated += to != world_rank();
+      own.add_row(leaving[static_cast<std::size_t>(to)], i);
+    }
+    own = Particles::from_rows(exchange_rows(leaving, 4));
+    own = own.permuted(key_order(own.key));
+    return sum_over_ranks(migrated);
+  }
+};
+
+void move(Particles& p) {
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec x = moved(p.id[i], Vec(p.r[0][i], p.r[1][i]));
+    p.r[0][i] = x[0];
+    p.r[1][i] = x[1];
+  }
 }
 
 } // namespace
 
-TEST_CASE("A pass cut among the ranks is bitwise one process's, before and after migration") {
+TEST_CASE(
+    "A pass cut among the ranks is bitwise one process's, within a step and after migration") {
   const int rank = world_rank();
-  Particles all;
+  OneProcess one;
   for (long i = 0; i < particle_count; ++i) {
     const Vec x = start(i);
-    all.add(i, static_cast<std::uint64_t>(i), x[0], x[1]);
+    one.all.add(i, static_cast<std::uint64_t>(i), x[0], x[1]);
   }
   const NeighbourGrid layout(tank, kernel.support(), pad);
   std::vector<double> cost(static_cast<std::size_t>(layout.tile_count()), 0.0);
-  for (std::size_t i = 0; i < all.size(); ++i)
-    cost[layout.tile_of(layout.cell_of(Vec(all.r[0][i], all.r[1][i])))] += 1.0;
+  for (std::int32_t t : tiles_of_cells(layout, one.all))
+    cost[t] += 1.0;
   const TilePartition partition(layout.tiles_per_axis(), cost, world_size());
   const HaloPlan plan(layout, partition, NeighbourGrid::block_radius + 1);
   INFO("rank " << rank << " of " << world_size() << ", imbalance " << partition.imbalance(cost));
+  // The particles in id order at first, each rank taking its own.
+  Rank mine{partition, plan, {}, {}};
+  for (std::size_t i = 0; i < one.all.size(); ++i)
+    if (plan.owner_of(Vec(one.all.r[0][i], one.all.r[1][i])) == rank)
+      mine.own.add(one.all.id[i], one.all.key[i], one.all.r[0][i], one.all.r[1][i]);
 
-  // Step 1: the particles in id order, each rank taking its own.
-  Particles own;
-  for (std::size_t i = 0; i < all.size(); ++i)
-    if (plan.owner_of(Vec(all.r[0][i], all.r[1][i])) == rank)
-      own.add(all.id[i], all.key[i], all.r[0][i], all.r[1][i]);
-  const Reference first = one_process(all);
+  // A step: a stage where the step starts, then one after everyone moved by up to half
+  // a cell along each axis (a rank keeps its particles through the step).
   std::vector<double> total;
-  CHECK(distributed_mismatches(own, partition, plan, first, total) == 0);
-  CHECK(total == first.total);
+  one.start_step();
+  mine.start_step();
+  one.stage();
+  CHECK(mine.stage(one, total) == 0);
+  CHECK(total == one.total);
+  move(one.all);
+  move(mine.own);
+  one.stage();
+  CHECK(mine.stage(one, total) == 0);
+  CHECK(total == one.total);
 
-  // Step 2: everyone moves; the particles go to the rank that now owns their cell and
-  // keep their key (their place in step 1's sorted order).
-  for (std::size_t i = 0; i < all.size(); ++i) {
-    const Vec x = moved(all.id[i], Vec(all.r[0][i], all.r[1][i]));
-    all.r[0][i] = x[0];
-    all.r[1][i] = x[1];
-  }
-  std::vector<std::vector<double>> leaving(static_cast<std::size_t>(world_size()));
-  long migrated = 0;
-  for (std::size_t i = 0; i < own.size(); ++i) {
-    const Vec x = moved(own.id[i], Vec(own.r[0][i], own.r[1][i]));
-    own.r[0][i] = x[0];
-    own.r[1][i] = x[1];
-    const int to = plan.owner_of(x);
-    migrated += to != rank;
-    own.add_row(leaving[static_cast<std::size_t>(to)], i);
-  }
-  Particles arrived = Particles::from_rows(exchange_rows(leaving, 4));
-  arrived = arrived.permuted(key_order(arrived.key));
+  // Its end: each particle to the rank of its cell, keeping its key; none lost, none
+  // doubled, each where it belongs; the test moved some. Then the next step's start.
+  CHECK(mine.migrate() > 10); // 29 with 2 ranks
   long ids = 0, foreign = 0;
-  for (std::size_t i = 0; i < arrived.size(); ++i) {
-    ids += arrived.id[i];
-    foreign += plan.owner_of(Vec(arrived.r[0][i], arrived.r[1][i])) != rank;
+  for (std::size_t i = 0; i < mine.own.size(); ++i) {
+    ids += mine.own.id[i];
+    foreign += plan.owner_of(Vec(mine.own.r[0][i], mine.own.r[1][i])) != rank;
   }
-  // None lost, none doubled, each where it belongs; and the test moved some.
-  CHECK(sum_over_ranks(static_cast<long>(arrived.size())) == particle_count);
+  CHECK(sum_over_ranks(static_cast<long>(mine.own.size())) == particle_count);
   CHECK(sum_over_ranks(ids) == particle_count * (particle_count - 1) / 2);
   CHECK(sum_over_ranks(foreign) == 0);
-  CHECK(sum_over_ranks(migrated) > 10); // 29 with 2 ranks
-  const Reference second = one_process(all);
-  CHECK(distributed_mismatches(arrived, partition, plan, second, total) == 0);
-  CHECK(total == second.total);
+  one.start_step();
+  mine.start_step();
+  one.stage();
+  CHECK(mine.stage(one, total) == 0);
+  CHECK(total == one.total);
 }
