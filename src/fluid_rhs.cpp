@@ -40,12 +40,16 @@ struct ParticleSums {
 
 } // namespace
 
-StagePowers compute_fluid_rhs(const SchemeParameters& scheme, const NeighbourGrid& grid,
-                              const StateView<const double>& y, const double* mass,
-                              const FluidFields& fields, const OtherPoints& ghost_points,
-                              const GhostParticles& ghosts, std::size_t solid_count,
-                              const StateView<double>& dydt, NeighbourLists* lists,
-                              const std::int32_t* home_tile) {
+std::size_t fluid_rhs_slots(std::size_t solid_count) {
+  return kFluidSlots + kSolidSlots * solid_count;
+}
+
+std::vector<double> fluid_rhs_partials(const SchemeParameters& scheme, const NeighbourGrid& grid,
+                                       const StateView<const double>& y, const double* mass,
+                                       const FluidFields& fields, const OtherPoints& ghost_points,
+                                       const GhostParticles& ghosts, std::size_t solid_count,
+                                       const StateView<double>& dydt, NeighbourLists* lists,
+                                       const HomeTiles& home) {
   const WendlandC2 kernel = scheme.kernel;
   const PerAxis<const double*> r{fields.position[0].data(), fields.position[1].data()};
   const double* ux = y.u[0];
@@ -63,11 +67,10 @@ StagePowers compute_fluid_rhs(const SchemeParameters& scheme, const NeighbourGri
   const bool shifting = scheme.shifting != Shifting::none;
   const double* shift_x = shifting ? fields.shift_velocity[0].data() : nullptr;
   const double* shift_y = shifting ? fields.shift_velocity[1].data() : nullptr;
-  const std::size_t slots = kFluidSlots + kSolidSlots * solid_count;
+  const std::size_t slots = fluid_rhs_slots(solid_count);
 
-  const std::vector<double> partials = tile_partials(
-      grid, r, ghost_points, lists, NeighbourLists::Use::replay, slots,
-      HomeTiles{home_tile, nullptr},
+  return tile_partials(
+      grid, r, ghost_points, lists, NeighbourLists::Use::replay, slots, home,
       [&](std::int32_t i, const NeighbourList& fluid, const NeighbourList& ghost, double* power) {
         const Vec ui(ux[i], uy[i]);
         const double rho_i = rho[i], p_i = p[i], V_i = V[i];
@@ -151,8 +154,10 @@ StagePowers compute_fluid_rhs(const SchemeParameters& scheme, const NeighbourGri
         power[kPV] += -0.5 * mu * V_i * sum.dissipation;                         // eq. (16)
         power[kPdelta] += delta_coefficient * p_i / rho_i * sum.diffusion * V_i; // eq. (16)
       });
-  const std::vector<double> sums = sum_in_order(partials, slots);
+}
 
+StagePowers stage_powers(const std::vector<double>& sums, std::size_t solid_count,
+                         const StateView<double>& dydt) {
   StagePowers powers;
   powers.dEM_dt = sums[kEM];
   powers.dEC_dt = sums[kEC];
@@ -176,6 +181,18 @@ StagePowers compute_fluid_rhs(const SchemeParameters& scheme, const NeighbourGri
   dydt[Integral::dW] = powers.boundary.dP();    // eq. (21)
   dydt[Integral::W_shift] = powers.P_shift;
   return powers;
+}
+
+StagePowers compute_fluid_rhs(const SchemeParameters& scheme, const NeighbourGrid& grid,
+                              const StateView<const double>& y, const double* mass,
+                              const FluidFields& fields, const OtherPoints& ghost_points,
+                              const GhostParticles& ghosts, std::size_t solid_count,
+                              const StateView<double>& dydt, NeighbourLists* lists,
+                              const std::int32_t* home_tile) {
+  const std::vector<double> partials =
+      fluid_rhs_partials(scheme, grid, y, mass, fields, ghost_points, ghosts, solid_count, dydt,
+                         lists, HomeTiles{home_tile, nullptr});
+  return stage_powers(sum_in_order(partials, fluid_rhs_slots(solid_count)), solid_count, dydt);
 }
 
 } // namespace dsph

@@ -27,4 +27,19 @@ StagePowers compute_fluid_rhs(const SchemeParameters& scheme, const NeighbourGri
                               const StateView<double>& dydt, NeighbourLists* lists = nullptr,
                               const std::int32_t* home_tile = nullptr);
 
+// The same pass in two halves, for a decomposition: the pass over the particles `home`
+// computes, filling their dydt and returning the home tiles' partials
+// (fluid_rhs_slots(solid_count) doubles a tile, as tile_partials returns them); then
+// the powers from the partials summed over every tile in tile order, with the
+// derivatives of the ledger integrals written into dydt.
+std::size_t fluid_rhs_slots(std::size_t solid_count);
+std::vector<double> fluid_rhs_partials(const SchemeParameters& scheme, const NeighbourGrid& grid,
+                                       const StateView<const double>& y, const double* mass,
+                                       const FluidFields& fields, const OtherPoints& ghost_points,
+                                       const GhostParticles& ghosts, std::size_t solid_count,
+                                       const StateView<double>& dydt, NeighbourLists* lists,
+                                       const HomeTiles& home);
+StagePowers stage_powers(const std::vector<double>& sums, std::size_t solid_count,
+                         const StateView<double>& dydt);
+
 } // namespace dsph

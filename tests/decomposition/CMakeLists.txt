@@ -5,7 +5,8 @@ target_link_libraries(decomposition_tests PRIVATE deltasph_partition Catch2::Cat
 catch_discover_tests(decomposition_tests TEST_PREFIX "decomposition: ")
 
 if(TARGET deltasph_decomposition)
-  add_executable(decomposition_mpi_tests mpi_main.cpp test_distributed_pass.cpp)
+  add_executable(decomposition_mpi_tests mpi_main.cpp test_distributed_pass.cpp
+                                         test_distributed_rhs.cpp)
   target_link_libraries(decomposition_mpi_tests PRIVATE deltasph_decomposition Catch2::Catch2)
   foreach(ranks 2 3)
     add_test(NAME "decomposition: MPI, ${ranks} ranks"
