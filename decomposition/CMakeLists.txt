@@ -13,6 +13,7 @@ target_link_libraries(deltasph_partition PUBLIC deltasph_core)
 find_package(MPI COMPONENTS CXX)
 if(MPI_CXX_FOUND)
   add_library(deltasph_decomposition
+    distributed_fluid.cpp
     mpi_session.cpp
     row_exchange.cpp
     tile_reduction.cpp)

@@ -8,7 +8,8 @@ namespace dsph {
 
 ExtensionCounts extend_to_ghosts(const SchemeParameters& scheme, ViscousExtension viscous,
                                  const NeighbourGrid& fluid_grid, const StateView<const double>& y,
-                                 const FluidFields& fields, GhostParticles& ghosts) {
+                                 const FluidFields& fields, GhostParticles& ghosts,
+                                 const std::vector<char>* extend) {
   const WendlandC2 kernel = scheme.kernel;
   const MlsFields fields_at_mirror{{fields.position[0].data(), fields.position[1].data()},
                                    {y.u[0], y.u[1]},
@@ -18,6 +19,8 @@ ExtensionCounts extend_to_ghosts(const SchemeParameters& scheme, ViscousExtensio
   const auto counts =
       deterministic_sum(n, 2, [&](std::ptrdiff_t begin, std::ptrdiff_t end, double* count) {
         for (std::ptrdiff_t g = begin; g < end; ++g) {
+          if (extend && !(*extend)[static_cast<std::size_t>(g)])
+            continue;
           const Vec mirror(ghosts.mirror[0][g], ghosts.mirror[1][g]);
           const Vec u_B(ghosts.u_B[0][g], ghosts.u_B[1][g]);
           const MlsValue star = first_order_mls(mirror, kernel, fluid_grid, fields_at_mirror);

@@ -11,6 +11,7 @@
 #include "viscous_extension.hpp"
 
 #include <cstdint>
+#include <vector>
 
 namespace dsph {
 
@@ -19,9 +20,12 @@ struct ExtensionCounts {
   std::int64_t empty = 0;   // no fluid particle near the mirror node at all
 };
 
-// fluid_grid must hold the fluid positions of `fields`; fields must hold p and V.
+// fluid_grid must hold the fluid positions of `fields`; fields must hold p and V. With
+// `extend`, only the ghosts g with extend[g] (a rank's, whose mirror nodes lie in its
+// cells), counted alone.
 ExtensionCounts extend_to_ghosts(const SchemeParameters& scheme, ViscousExtension viscous,
                                  const NeighbourGrid& fluid_grid, const StateView<const double>& y,
-                                 const FluidFields& fields, GhostParticles& ghosts);
+                                 const FluidFields& fields, GhostParticles& ghosts,
+                                 const std::vector<char>* extend = nullptr);
 
 } // namespace dsph

@@ -3,6 +3,8 @@
 
 #include "parallel.hpp"
 
+#include <stdexcept>
+
 namespace dsph {
 
 Energies compute_energies(const StateView<const double>& y, const double* mass, std::size_t n,
@@ -22,6 +24,33 @@ Energies compute_energies(const StateView<const double>& y, const double* mass, 
                                         }
                                       });
   return Energies{sums[0], sums[1], sums[2]};
+}
+
+std::vector<double> energy_partials(const StateView<const double>& y, const double* mass,
+                                    std::size_t n, const LinearEquationOfState& eos,
+                                    const Vec& gravity, const std::int32_t* home_tile,
+                                    const std::vector<int>* tiles, int tile_count) {
+  const std::size_t count = tiles ? tiles->size() : static_cast<std::size_t>(tile_count);
+  std::vector<std::int32_t> index(static_cast<std::size_t>(tile_count), -1);
+  for (std::size_t k = 0; k < count; ++k)
+    index[tiles ? (*tiles)[k] : static_cast<int>(k)] = static_cast<std::int32_t>(k);
+  std::vector<double> e(3 * count, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (home_tile[i] < 0)
+      continue;
+    const std::int32_t k = index[home_tile[i]];
+    if (k < 0)
+      throw std::logic_error("energy_partials: a particle's home tile is not among those given");
+    double u2 = 0.0, gr = 0.0;
+    for (int a = 0; a < dim; ++a) {
+      u2 += y.u[a][i] * y.u[a][i];
+      gr += gravity[a] * y.r[a][i];
+    }
+    e[3 * k] += 0.5 * mass[i] * u2;
+    e[3 * k + 1] -= mass[i] * gr;
+    e[3 * k + 2] += mass[i] * eos.elastic_energy(y.rho[i]);
+  }
+  return e;
 }
 
 namespace {

@@ -29,6 +29,8 @@
 // balance of eq. (21) gains -W_shift (LedgerRow).
 #pragma once
 
+#include <cstdint>
+
 #include "equation_of_state.hpp"
 #include "ledger_powers.hpp"
 #include "state.hpp"
@@ -48,6 +50,17 @@ struct Energies {
 // eq. (14) and the closed form of E_C.
 Energies compute_energies(const StateView<const double>& y, const double* mass, std::size_t n,
                           const LinearEquationOfState& eos, const Vec& gravity);
+// The same as partials per home tile (neighbour_loop.hpp's HomeTiles: E_K, E_P, E_C for
+// each tile of `tiles`, or of [0, tile_count) without), each tile's particles added in
+// the order of the arrays, so that a decomposition can add them up as one process does;
+// then the energies from their sum in tile order.
+std::vector<double> energy_partials(const StateView<const double>& y, const double* mass,
+                                    std::size_t n, const LinearEquationOfState& eos,
+                                    const Vec& gravity, const std::int32_t* home_tile,
+                                    const std::vector<int>* tiles, int tile_count);
+inline Energies energies_from(const std::vector<double>& sums) {
+  return Energies{sums[0], sums[1], sums[2]};
+}
 
 // One row of ledger.csv: the state at time t, the powers of the stage evaluated at
 // that state, and the integrals up to t.

@@ -162,7 +162,8 @@ std::vector<double> tile_partials(const NeighbourGrid& grid, const PerAxis<const
         use == Use::search ? nullptr : &lists->chunk(static_cast<std::size_t>(tile));
     std::size_t used = 0;
     std::vector<double>* records = slots > 0 ? &added[tile] : nullptr;
-    std::size_t open = 0; // the record last added to
+    std::size_t open = 0; // the record last added to, of home tile open_tile
+    std::int32_t open_tile = -1;
     grid.for_each_tile_cell(tile, [&](int c) {
       const auto [first, last] = grid.cell_range(c);
       if (first == last)
@@ -206,7 +207,7 @@ std::vector<double> tile_partials(const NeighbourGrid& grid, const PerAxis<const
           continue;
         double* partial = nullptr;
         if (records) {
-          if (records->empty() || (*records)[open] != home_tile) {
+          if (home_tile != open_tile) {
             open = 0;
             while (open < records->size() && (*records)[open] != home_tile)
               open += 1 + slots;
@@ -214,6 +215,7 @@ std::vector<double> tile_partials(const NeighbourGrid& grid, const PerAxis<const
               records->push_back(home_tile);
               records->insert(records->end(), slots, 0.0);
             }
+            open_tile = home_tile;
           }
           partial = records->data() + open + 1;
         }

@@ -27,21 +27,19 @@ SchemeParameters make_scheme(const Case& c) {
   return s;
 }
 
-namespace {
-
-// Open axes of the grids reach past the walls by the ghost layers (2h) and a margin.
 double grid_pad(const Case& c) {
   return 2.0 * c.h() + 2.0 * c.resolution.dx;
 }
 
-} // namespace
-
-Simulation::Simulation(const Case& c, FluidParticles particles, std::vector<Solid> solids)
+Simulation::Simulation(const Case& c, FluidParticles particles, std::vector<Solid> solids,
+                       std::shared_ptr<StageExchange> exchange)
     : case_(c), scheme_(make_scheme(c)), viscous_(c.scheme.viscous_extension),
       solids_(std::move(solids)), ghost_grid_(c.domain, scheme_.kernel.support(), grid_pad(c)),
       time_step_(choose_time_step(c)),
       tracker_interpolation_(c.domain, scheme_.kernel.support(), grid_pad(c)),
-      grid_(c.domain, scheme_.kernel.support(), grid_pad(c)) {
+      grid_(c.domain, scheme_.kernel.support(), grid_pad(c)), exchange_(std::move(exchange)) {
+  if (exchange_ && c.trackers.enabled())
+    throw std::invalid_argument("a run cut among ranks cannot carry trackers yet");
   ghosts_.layout(solids_, c.fluid.rho0 * c.resolution.dx * c.resolution.dx);
   ghost_sight_planes_ = ghosts_.sight_planes(c.h());
   TrackerSeeds seeds = seed_trackers(c, solids_);
@@ -65,18 +63,33 @@ Simulation::Simulation(const Case& c, FluidParticles particles, std::vector<Soli
   if (scheme_.shifting != Shifting::none)
     for (auto& v : fields_.shift_velocity)
       v.resize(n);
-  initial_ = compute_energies(state(), mass_.data(), n, scheme_.eos, scheme_.gravity);
+  initial_ = exchange_ ? exchange_->initial_energies()
+                       : compute_energies(state(), mass_.data(), n, scheme_.eos, scheme_.gravity);
 }
 
 void Simulation::evaluate(double t, const std::vector<double>& y_flat,
                           std::vector<double>& dydt_flat, int stage) {
-  const std::size_t n = layout_.fluid();
-  const StateView<const double> y(layout_, y_flat.data());
-  const StateView<double> dydt(layout_, dydt_flat.data());
+  const StateView<const double> own(layout_, y_flat.data());
+  const StateView<double> own_dydt(layout_, dydt_flat.data());
   PhaseClock clock;
+  // The points the passes see: this process's particles, or a rank's own particles and
+  // its halo's, computing only its own (their home tiles; the halo's are -1).
+  LocalFluid* local = exchange_ ? &exchange_->gather(own, mass_.data(), home_tile_) : nullptr;
+  const std::size_t n = local ? local->layout.fluid() : layout_.fluid();
+  const StateView<const double> y =
+      local ? StateView<const double>(local->layout, local->state.data()) : own;
+  const StateView<double> dydt =
+      local ? StateView<double>(local->layout, local->derivative.data()) : own_dydt;
+  const double* mass = local ? local->mass.data() : mass_.data();
+  if (local) {
+    fields_.resize(n);
+    if (scheme_.shifting != Shifting::none)
+      for (auto& v : fields_.shift_velocity)
+        v.resize(n);
+  }
   fields_.update_position(case_.domain, y.r, n);
   grid_.build({fields_.position[0].data(), fields_.position[1].data()}, n);
-  fields_.update_pressure_and_volume(scheme_, y.rho, mass_.data(), n);
+  fields_.update_pressure_and_volume(scheme_, y.rho, mass, n);
   phases_.grid += clock.lap();
   OtherPoints& ghost_points = ghost_points_;
   ghost_points = OtherPoints{};
@@ -90,23 +103,44 @@ void Simulation::evaluate(double t, const std::vector<double>& y_flat,
     ghost_points.plane = ghost_sight_planes_.data();
     ghost_grid_.build(ghost_points.r, ghosts_.size());
     ghost_points.grid = &ghost_grid_;
-    const ExtensionCounts counts = extend_to_ghosts(scheme_, viscous_, grid_, y, fields_, ghosts_);
+    const std::vector<char>* extend = exchange_ ? &exchange_->ghosts_to_extend(ghosts_) : nullptr;
+    ExtensionCounts counts =
+        extend_to_ghosts(scheme_, viscous_, grid_, y, fields_, ghosts_, extend);
+    if (exchange_)
+      counts = exchange_->share_ghosts(ghosts_, counts);
     extension_counts_.shepard += counts.shepard;
     extension_counts_.empty += counts.empty;
   }
   phases_.ghosts += clock.lap();
   compute_density_gradient(scheme_, grid_, y.rho, fields_, ghost_points, ghosts_,
                            &neighbour_lists_);
+  if (exchange_)
+    exchange_->share_density_gradient(fields_);
   phases_.density_gradient += clock.lap();
-  StagePowers powers = compute_fluid_rhs(scheme_, grid_, y, mass_.data(), fields_, ghost_points,
-                                         ghosts_, solids_.size(), dydt, &neighbour_lists_,
-                                         in_step_ ? home_tile_.data() : nullptr);
+  const HomeTiles home = local ? HomeTiles{local->home_tile.data(), &exchange_->tiles()}
+                               : HomeTiles{in_step_ ? home_tile_.data() : nullptr, nullptr};
+  const std::size_t slots = fluid_rhs_slots(solids_.size());
+  const std::vector<double> partials =
+      fluid_rhs_partials(scheme_, grid_, y, mass, fields_, ghost_points, ghosts_, solids_.size(),
+                         dydt, &neighbour_lists_, home);
+  if (local)
+    for (std::size_t k = 0; k < local->own.size(); ++k) {
+      const std::int32_t i = local->own[k];
+      for (int a = 0; a < dim; ++a) {
+        own_dydt.r[a][k] = dydt.r[a][i];
+        own_dydt.u[a][k] = dydt.u[a][i];
+      }
+      own_dydt.rho[k] = dydt.rho[i];
+    }
+  StagePowers powers =
+      stage_powers(exchange_ ? exchange_->sum(partials, slots) : sum_in_order(partials, slots),
+                   solids_.size(), own_dydt);
   phases_.rhs += clock.lap();
-  if (layout_.trackers() > 0)
+  if (layout_.trackers() > 0) // one process only: y and dydt are its own
     tracker_interpolation_.velocity(
         scheme_.kernel, grid_, {fields_.position[0].data(), fields_.position[1].data()},
-        {y.u[0], y.u[1]}, fields_.volume.data(), {y.tracker[0], y.tracker[1]}, layout_.trackers(),
-        {dydt.tracker[0], dydt.tracker[1]});
+        {y.u[0], y.u[1]}, fields_.volume.data(), {own.tracker[0], own.tracker[1]},
+        layout_.trackers(), {own_dydt.tracker[0], own_dydt.tracker[1]});
   phases_.trackers += clock.lap();
 
   last_powers_ = std::move(powers);
@@ -134,7 +168,19 @@ LedgerRow Simulation::make_row(double t, const std::vector<double>& y_flat,
   const StateView<const double> y(layout_, y_flat.data());
   LedgerRow row;
   row.t = t;
-  row.energies = compute_energies(y, mass_.data(), layout_.fluid(), scheme_.eos, scheme_.gravity);
+  // In a step, per home tile as a decomposition adds them (the ranks' sum when cut).
+  if (exchange_)
+    row.energies = energies_from(exchange_->sum(
+        energy_partials(y, mass_.data(), layout_.fluid(), scheme_.eos, scheme_.gravity,
+                        home_tile_.data(), &exchange_->tiles(), grid_.tile_count()),
+        3));
+  else if (in_step_)
+    row.energies = energies_from(
+        sum_in_order(energy_partials(y, mass_.data(), layout_.fluid(), scheme_.eos, scheme_.gravity,
+                                     home_tile_.data(), nullptr, grid_.tile_count()),
+                     3));
+  else
+    row.energies = compute_energies(y, mass_.data(), layout_.fluid(), scheme_.eos, scheme_.gravity);
   row.powers = p;
   row.Q_V = y[Integral::Q_V];
   row.Q_delta = y[Integral::Q_delta];
@@ -157,6 +203,7 @@ LedgerRow Simulation::current_row() {
 }
 
 const OutputFields& Simulation::output_fields() {
+  refuse_cut("output_fields");
   const bool sampled = sample_this_step_;
   sample_this_step_ = false;
   std::vector<double>& dydt_flat = rk_.spare(y_.size());
@@ -170,6 +217,7 @@ const OutputFields& Simulation::output_fields() {
 }
 
 std::vector<ProbeValues> Simulation::probe(const std::vector<Vec>& points) {
+  refuse_cut("probe");
   const OutputFields& out = output_fields();
   const StateView<const double> y = state();
   const ProbeFields f{{fields_.position[0].data(), fields_.position[1].data()}, // wrapped
@@ -187,6 +235,7 @@ std::vector<ProbeValues> Simulation::probe(const std::vector<Vec>& points) {
 std::vector<SurfaceStress> Simulation::surface_stress(std::size_t solid,
                                                       const std::vector<SurfaceStation>& stations,
                                                       const std::vector<double>& lengths) const {
+  refuse_cut("surface_stress");
   const StateView<const double> y = state();
   const MlsFields f{{fields_.position[0].data(), fields_.position[1].data()}, // wrapped
                     {y.u[0], y.u[1]},
@@ -316,6 +365,7 @@ std::size_t Simulation::memory_bytes() const {
 }
 
 std::size_t Simulation::pair_count() {
+  refuse_cut("pair_count");
   const std::size_t n = layout_.fluid();
   const StateView<const double> y(layout_, y_.data());
   fields_.update_position(case_.domain, y.r, n);
@@ -329,6 +379,10 @@ std::size_t Simulation::pair_count() {
 }
 
 void Simulation::sort_by_cell() {
+  if (exchange_) {
+    exchange_->migrate(layout_, y_, mass_);
+    fields_.resize(layout_.fluid());
+  }
   const std::size_t n = layout_.fluid();
   const StateView<const double> y(layout_, y_.data());
   fields_.update_position(case_.domain, y.r, n);
@@ -353,6 +407,8 @@ void Simulation::sort_by_cell() {
     home_tile_[k] = grid_.tile_of(grid_.cell_of(Vec(x[0][order[k]], x[1][order[k]])));
   }
   mass_.swap(sorted_mass_);
+  if (exchange_)
+    exchange_->sorted(grid_);
 }
 
 void Simulation::step(bool sample_ledger) {
@@ -380,6 +436,12 @@ void Simulation::step(bool sample_ledger) {
         case_.domain, solids_, solid_states(), {y.tracker[0], y.tracker[1]}, layout_.trackers()));
   }
   phases_.checks += clock.lap();
+}
+
+void Simulation::refuse_cut(const char* what) const {
+  if (exchange_)
+    throw std::logic_error(std::string("Simulation::") + what +
+                           " reads the fluid of one process; a run cut among ranks has none yet");
 }
 
 void Simulation::check_finite() const {

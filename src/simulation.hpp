@@ -14,6 +14,7 @@
 #include "runge_kutta.hpp"
 #include "scheme.hpp"
 #include "solid.hpp"
+#include "stage_exchange.hpp"
 #include "state.hpp"
 #include "surface_stress.hpp"
 #include "time_step.hpp"
@@ -21,6 +22,7 @@
 #include "vorticity.hpp"
 
 #include <functional>
+#include <memory>
 #include <stdexcept>
 #include <vector>
 
@@ -33,6 +35,9 @@ public:
 };
 
 SchemeParameters make_scheme(const Case& c);
+// How far the open axes of the simulation's grids reach past the tank's sides: the
+// ghost layers (2h) and a margin. A decomposition cuts the same grid.
+double grid_pad(const Case& c);
 
 // Everything the following steps depend on, and the counters a run reports: restoring
 // it into a Simulation of the same case continues the run bit for bit.
@@ -65,7 +70,11 @@ class Simulation {
 public:
   // solids: the bodies with their motion, then the walls (geometry/ lays out ghosts).
   // The trackers of c.trackers are seeded here (seed_trackers).
-  Simulation(const Case& c, FluidParticles particles, std::vector<Solid> solids = {});
+  // With `exchange` (stage_exchange.hpp), `particles` are this rank's own of a run cut
+  // among ranks (no trackers yet), advanced as one process would; the frames' fields,
+  // probes and surface stresses are then refused (they read one process's fluid).
+  Simulation(const Case& c, FluidParticles particles, std::vector<Solid> solids = {},
+             std::shared_ptr<StageExchange> exchange = nullptr);
 
   // Advances one step of dt. With sample_ledger, the row at the step's start time is
   // kept (from stage 0's powers) and can be read with sampled_row().
@@ -195,6 +204,7 @@ private:
   NeighbourGrid grid_;
   NeighbourLists neighbour_lists_; // found by the density gradient, read by the RHS
   RungeKutta4 rk_;
+  std::shared_ptr<StageExchange> exchange_;
   Energies initial_;
   double t_ = 0.0;
   long step_ = 0;
@@ -213,6 +223,7 @@ private:
   LedgerRow make_row(double t, const std::vector<double>& y, const StagePowers& p) const;
   void sort_by_cell();
   void check_finite() const;
+  void refuse_cut(const char* what) const;
 };
 
 } // namespace dsph

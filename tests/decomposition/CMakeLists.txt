@@ -6,8 +6,12 @@ catch_discover_tests(decomposition_tests TEST_PREFIX "decomposition: ")
 
 if(TARGET deltasph_decomposition)
   add_executable(decomposition_mpi_tests mpi_main.cpp test_distributed_pass.cpp
-                                         test_distributed_rhs.cpp)
-  target_link_libraries(decomposition_mpi_tests PRIVATE deltasph_decomposition Catch2::Catch2)
+                                         test_distributed_rhs.cpp test_distributed_run.cpp
+                                         test_distributed_bodies.cpp)
+  target_link_libraries(decomposition_mpi_tests PRIVATE deltasph_decomposition deltasph_io
+                                                        deltasph_geometry Catch2::Catch2)
+  target_compile_definitions(decomposition_mpi_tests PRIVATE
+                             DELTASPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   foreach(ranks 2 3)
     add_test(NAME "decomposition: MPI, ${ranks} ranks"
              COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe --allow-run-as-root

@@ -1,0 +1,249 @@
+// Migration, halo and sums of a run cut among ranks, over the row exchange.
+#include "distributed_fluid.hpp"
+
+#include "decomposition/mpi_session.hpp"
+#include "decomposition/order_keys.hpp"
+#include "decomposition/row_exchange.hpp"
+#include "decomposition/tile_reduction.hpp"
+#include "ledger.hpp"
+#include "simulation.hpp"
+
+#include <algorithm>
+
+namespace dsph::decomposition {
+
+namespace {
+
+// A particle between ranks: id, key, r, u, rho, m.
+constexpr std::size_t row_width = 4 + 2 * dim;
+
+std::vector<double> tile_costs(const NeighbourGrid& grid, const Domain& d,
+                               const FluidParticles& p) {
+  std::vector<double> cost(static_cast<std::size_t>(grid.tile_count()), 0.0);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    cost[grid.tile_of(grid.cell_of(Vec(d.wrap(0, p.r[0][i]), d.wrap(1, p.r[1][i]))))] += 1.0;
+  return cost;
+}
+
+Vec wrapped(const Domain& d, const StateView<const double>& y, std::size_t i) {
+  return Vec(d.wrap(0, y.r[0][i]), d.wrap(1, y.r[1][i]));
+}
+
+} // namespace
+
+DistributedFluid::DistributedFluid(const Case& c, const FluidParticles& all)
+    : domain_(c.domain), layout_(c.domain, 2.0 * c.h(), grid_pad(c)),
+      partition_(layout_.tiles_per_axis(), tile_costs(layout_, c.domain, all), world_size()),
+      plan_(layout_, partition_, NeighbourGrid::block_radius + 1),
+      tiles_(partition_.tiles_of(world_rank())) {
+  const SchemeParameters scheme = make_scheme(c);
+  StateLayout whole(all.size());
+  std::vector<double> y(whole.size(), 0.0);
+  const StateView<double> v(whole, y.data());
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    for (int a = 0; a < dim; ++a) {
+      v.r[a][i] = all.r[a][i];
+      v.u[a][i] = all.u[a][i];
+    }
+    v.rho[i] = all.rho[i];
+  }
+  initial_ = compute_energies(StateView<const double>(whole, y.data()), all.mass.data(), all.size(),
+                              scheme.eos, scheme.gravity);
+  const int rank = world_rank();
+  for (std::size_t i = 0; i < all.size(); ++i)
+    if (plan_.owner_of(Vec(c.domain.wrap(0, all.r[0][i]), c.domain.wrap(1, all.r[1][i]))) == rank) {
+      own_start_.push_back(Vec(all.r[0][i], all.r[1][i]), Vec(all.u[0][i], all.u[1][i]), all.rho[i],
+                           all.mass[i]);
+      id_.push_back(static_cast<long>(i));
+      key_.push_back(static_cast<std::uint64_t>(i)); // one process's first sort starts from here
+    }
+}
+
+void DistributedFluid::migrate(StateLayout& layout, std::vector<double>& y,
+                               std::vector<double>& mass) {
+  const std::size_t n = layout.fluid();
+  const StateView<const double> v(layout, y.data());
+  std::vector<std::vector<double>> leaving(static_cast<std::size_t>(world_size()));
+  for (std::size_t i = 0; i < n; ++i) {
+    const int to = plan_.owner_of(wrapped(domain_, v, i));
+    migrated_ += to != world_rank();
+    std::vector<double>& rows = leaving[static_cast<std::size_t>(to)];
+    rows.insert(rows.end(), {static_cast<double>(id_[i]), static_cast<double>(key_[i]), v.r[0][i],
+                             v.r[1][i], v.u[0][i], v.u[1][i], v.rho[i], mass[i]});
+  }
+  const std::vector<double> rows = exchange_rows(leaving, row_width);
+  const std::size_t m = rows.size() / row_width;
+  std::vector<std::uint64_t> keys(m);
+  for (std::size_t k = 0; k < m; ++k)
+    keys[k] = static_cast<std::uint64_t>(rows[k * row_width + 1]);
+  const std::vector<std::int32_t> order = key_order(keys);
+  const StateLayout arrived(m, layout.trackers());
+  std::vector<double> next(arrived.size(), 0.0);
+  const StateView<double> w(arrived, next.data());
+  // What follows the particle blocks (the ledger integrals) is the same on every rank.
+  std::copy(y.begin() + static_cast<std::ptrdiff_t>(StateLayout::particle_blocks * n), y.end(),
+            next.begin() + static_cast<std::ptrdiff_t>(StateLayout::particle_blocks * m));
+  mass.assign(m, 0.0);
+  id_.assign(m, 0);
+  key_.assign(m, 0);
+  for (std::size_t k = 0; k < m; ++k) {
+    const double* row = rows.data() + static_cast<std::size_t>(order[k]) * row_width;
+    id_[k] = static_cast<long>(row[0]);
+    key_[k] = static_cast<std::uint64_t>(row[1]);
+    for (int a = 0; a < dim; ++a) {
+      w.r[a][k] = row[2 + a];
+      w.u[a][k] = row[4 + a];
+    }
+    w.rho[k] = row[6];
+    mass[k] = row[7];
+  }
+  layout = arrived;
+  y.swap(next);
+}
+
+void DistributedFluid::sorted(const NeighbourGrid& grid) {
+  const std::vector<std::uint64_t> keys = order_keys(grid);
+  const std::vector<std::int32_t>& order = grid.sorted();
+  std::vector<long> ids(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    key_[k] = keys[order[k]];
+    ids[k] = id_[order[k]];
+  }
+  id_.swap(ids);
+}
+
+LocalFluid& DistributedFluid::gather(const StateView<const double>& y, const double* mass,
+                                     const std::vector<std::int32_t>& home) {
+  const int rank = world_rank();
+  const std::size_t n = id_.size();
+  std::vector<std::vector<double>> outgoing(static_cast<std::size_t>(world_size()));
+  sent_.assign(outgoing.size(), {});
+  auto send = [&](int r, std::size_t i) {
+    outgoing[r].insert(outgoing[r].end(),
+                       {static_cast<double>(id_[i]), static_cast<double>(key_[i]), y.r[0][i],
+                        y.r[1][i], y.u[0][i], y.u[1][i], y.rho[i], mass[i]});
+    sent_[r].push_back(static_cast<std::int32_t>(i));
+  };
+  // To every other rank whose box reaches the particle's cell now, and to the owner of
+  // the cell it has moved into.
+  for (std::size_t i = 0; i < n; ++i) {
+    const int cell = layout_.cell_of(wrapped(domain_, y, i));
+    const auto [first, last] = plan_.receivers(cell);
+    for (const int* r = first; r != last; ++r)
+      if (*r != rank)
+        send(*r, i);
+    const int owner = plan_.owner(cell);
+    if (owner != rank && std::find(first, last, owner) == last)
+      send(owner, i);
+  }
+  halo_sent_ = 0;
+  for (const auto& s : sent_)
+    halo_sent_ += static_cast<long>(s.size());
+  const std::vector<double> halo = exchange_rows(outgoing, row_width);
+  const std::size_t h = halo.size() / row_width, total = n + h;
+  std::vector<std::uint64_t> keys(key_);
+  for (std::size_t k = 0; k < h; ++k)
+    keys.push_back(static_cast<std::uint64_t>(halo[k * row_width + 1]));
+  const std::vector<std::int32_t> order = key_order(keys);
+  local_.layout = StateLayout(total);
+  local_.state.assign(local_.layout.size(), 0.0);
+  local_.derivative.assign(local_.layout.size(), 0.0);
+  local_.mass.resize(total);
+  local_.home_tile.resize(total);
+  local_.own.resize(n);
+  halo_place_.resize(h);
+  const StateView<double> v(local_.layout, local_.state.data());
+  for (std::size_t k = 0; k < total; ++k) {
+    const std::size_t from = static_cast<std::size_t>(order[k]);
+    if (from < n) {
+      for (int a = 0; a < dim; ++a) {
+        v.r[a][k] = y.r[a][from];
+        v.u[a][k] = y.u[a][from];
+      }
+      v.rho[k] = y.rho[from];
+      local_.mass[k] = mass[from];
+      local_.home_tile[k] = home[from];
+      local_.own[from] = static_cast<std::int32_t>(k);
+    } else {
+      const double* row = halo.data() + (from - n) * row_width;
+      for (int a = 0; a < dim; ++a) {
+        v.r[a][k] = row[2 + a];
+        v.u[a][k] = row[4 + a];
+      }
+      v.rho[k] = row[6];
+      local_.mass[k] = row[7];
+      local_.home_tile[k] = -1;
+      halo_place_[from - n] = static_cast<std::int32_t>(k);
+    }
+  }
+  return local_;
+}
+
+const std::vector<char>& DistributedFluid::ghosts_to_extend(const GhostParticles& ghosts) {
+  const int rank = world_rank();
+  extend_.assign(ghosts.size(), 0);
+  for (std::size_t g = 0; g < ghosts.size(); ++g)
+    extend_[g] =
+        plan_.owner(layout_.cell_of(Vec(ghosts.mirror[0][g], ghosts.mirror[1][g]))) == rank;
+  return extend_;
+}
+
+ExtensionCounts DistributedFluid::share_ghosts(GhostParticles& ghosts,
+                                               const ExtensionCounts& mine) {
+  // Each extended ghost to every other rank: its index, p, rho, V, u^C, u^V.
+  constexpr std::size_t width = 4 + 2 * dim;
+  std::vector<double> rows;
+  for (std::size_t g = 0; g < ghosts.size(); ++g)
+    if (extend_[g])
+      rows.insert(rows.end(),
+                  {static_cast<double>(g), ghosts.pressure[g], ghosts.density[g], ghosts.volume[g],
+                   ghosts.u_C[0][g], ghosts.u_C[1][g], ghosts.u_V[0][g], ghosts.u_V[1][g]});
+  std::vector<std::vector<double>> outgoing(static_cast<std::size_t>(world_size()));
+  for (int r = 0; r < world_size(); ++r)
+    if (r != world_rank())
+      outgoing[r] = rows;
+  const std::vector<double> received = exchange_rows(outgoing, width);
+  for (std::size_t k = 0; k < received.size(); k += width) {
+    const std::size_t g = static_cast<std::size_t>(received[k]);
+    ghosts.pressure[g] = received[k + 1];
+    ghosts.density[g] = received[k + 2];
+    ghosts.volume[g] = received[k + 3];
+    for (int a = 0; a < dim; ++a) {
+      ghosts.u_C[a][g] = received[k + 4 + a];
+      ghosts.u_V[a][g] = received[k + 6 + a];
+    }
+  }
+  return ExtensionCounts{sum_over_ranks(static_cast<long>(mine.shepard)),
+                         sum_over_ranks(static_cast<long>(mine.empty))};
+}
+
+void DistributedFluid::share_density_gradient(FluidFields& fields) {
+  const bool shift = !fields.shift_velocity[0].empty();
+  const std::size_t width = shift ? 2 * dim : dim;
+  std::vector<std::vector<double>> outgoing(sent_.size());
+  for (std::size_t r = 0; r < sent_.size(); ++r)
+    for (std::int32_t i : sent_[r]) {
+      const std::int32_t k = local_.own[i];
+      for (int a = 0; a < dim; ++a)
+        outgoing[r].push_back(fields.density_gradient[a][k]);
+      if (shift)
+        for (int a = 0; a < dim; ++a)
+          outgoing[r].push_back(fields.shift_velocity[a][k]);
+    }
+  // The same rows to the same ranks as the halo: they come back in its order.
+  const std::vector<double> received = exchange_rows(outgoing, width);
+  for (std::size_t h = 0; h < halo_place_.size(); ++h) {
+    const double* row = received.data() + h * width;
+    for (int a = 0; a < dim; ++a) {
+      fields.density_gradient[a][halo_place_[h]] = row[a];
+      if (shift)
+        fields.shift_velocity[a][halo_place_[h]] = row[dim + a];
+    }
+  }
+}
+
+std::vector<double> DistributedFluid::sum(const std::vector<double>& partials, std::size_t slots) {
+  return sum_over_tiles(tiles_, partials, slots, layout_.tile_count());
+}
+
+} // namespace dsph::decomposition

@@ -1,0 +1,58 @@
+// What a domain decomposition does for a Simulation where its ranks' particles meet:
+// the migration at a step's start, the halo of each stage, the ghosts' extended fields,
+// the halo's density gradient between the passes and the sums of the tile partials. The core sees
+// only this interface; decomposition/ implements it with MPI. Without one (a null pointer) the
+// simulation is one process.
+#pragma once
+
+#include "fluid_fields.hpp"
+#include "ghost_extension.hpp"
+#include "ghost_particles.hpp"
+#include "ledger.hpp"
+#include "neighbour_grid.hpp"
+#include "state.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace dsph {
+
+// The points a rank's passes see at a stage: its own particles and its halo's, in one
+// process's order (by key), as a state of their own.
+struct LocalFluid {
+  StateLayout layout;
+  std::vector<double> state, derivative, mass;
+  std::vector<std::int32_t> home_tile; // own: its home tile; the halo's: -1
+  std::vector<std::int32_t> own;       // where each own particle is among the points
+};
+
+class StageExchange {
+public:
+  virtual ~StageExchange() = default;
+  // The energies of every rank's particles at the start, as one process adds them.
+  virtual Energies initial_energies() const = 0;
+  // At a step's start: the own particles that left this rank's tiles to their owners,
+  // and those that came, in key order. Rewrites the particle blocks of y (and mass) and
+  // the layout; keeps what follows them (the ledger integrals) as it is.
+  virtual void migrate(StateLayout& layout, std::vector<double>& y, std::vector<double>& mass) = 0;
+  // The own particles have been sorted by cell: `grid` is built over them as they were
+  // before, y and mass are now in grid.sorted() order.
+  virtual void sorted(const NeighbourGrid& grid) = 0;
+  // The points of a stage at the own particles' state y (home: their home tiles).
+  virtual LocalFluid& gather(const StateView<const double>& y, const double* mass,
+                             const std::vector<std::int32_t>& home) = 0;
+  // Before the ghost extension: which ghosts this rank extends (those whose mirror node
+  // lies in its cells, where it holds all the fluid the node's interpolation reads).
+  virtual const std::vector<char>& ghosts_to_extend(const GhostParticles& ghosts) = 0;
+  // After it: every ghost's extended fields from the rank that extended it, and the
+  // fallback counts summed over the ranks.
+  virtual ExtensionCounts share_ghosts(GhostParticles& ghosts, const ExtensionCounts& mine) = 0;
+  // After the density gradient over the points: the halo's, from their owners.
+  virtual void share_density_gradient(FluidFields& fields) = 0;
+  // The partials of this rank's tiles (in the order of tiles()) summed with every
+  // rank's in tile order.
+  virtual std::vector<double> sum(const std::vector<double>& partials, std::size_t slots) = 0;
+  virtual const std::vector<int>& tiles() const = 0;
+};
+
+} // namespace dsph

@@ -1,0 +1,50 @@
+// A run with a body and the tank's walls cut among the ranks against one process's:
+// the paper's cylinder at D/dx = 10 from rest, started where rank 0's box ends, its ghosts extended
+// by the rank that holds their mirror nodes, every ledger row (the solids' powers and forces with
+// it) and every particle's state bitwise the same.
+#include "case_file.hpp"
+#include "decomposition/distributed_fluid.hpp"
+#include "decomposition/mpi_session.hpp"
+#include "geometry/case_scene.hpp"
+#include "side_by_side.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <memory>
+
+using namespace dsph;
+using namespace dsph::decomposition;
+
+TEST_CASE("A moving body in a walled tank cut among the ranks is bitwise one process's") {
+  io::LoadedCase loaded = io::load_case(DELTASPH_SOURCE_DIR "/cases/cylinder.toml");
+  Case& c = loaded.data;
+  c.resolution.dx = c.reference.L / 10.0;
+  c.trackers = Case::Trackers{}; // not cut yet
+  // The body where rank 0's box ends, so that it carries fluid across the cut.
+  {
+    const geometry::Scene first = geometry::build_scene(c);
+    const DistributedFluid probe(c, initial_particles(c, first.fluid));
+    const double tile = NeighbourGrid::tile_side * c.h(); // cells of h at h/dx = 2
+    c.bodies[0].shape.center[0] = probe.partition().box(0).hi[0] * tile - grid_pad(c) - 0.4;
+  }
+  const geometry::Scene scene = geometry::build_scene(c);
+  const FluidParticles all = initial_particles(c, scene.fluid);
+
+  Simulation one(c, all, geometry::make_solids(c, scene));
+  auto cut = std::make_shared<DistributedFluid>(c, all);
+  Simulation mine(c, cut->own_particles(), geometry::make_solids(c, scene), cut);
+  const test::SideBySide compared = test::step_side_by_side(one, mine, 60, 10); // to tU/D = 1.1
+  CHECK(compared.rows == 6);
+  CHECK(compared.differing_rows == 0);
+  CHECK(one.sampled_row().powers.force[0].pressure[0] > 0.0); // the body pushes the fluid
+  CHECK(mine.extension_counts().shepard == one.extension_counts().shepard);
+  CHECK(mine.extension_counts().empty == one.extension_counts().empty);
+  const long migrated = sum_over_ranks(cut->migrated());
+  WARN(world_size() << " ranks, cylinder D/dx = 10 to step 60: " << migrated
+                    << " particles migrated; " << all.size() << " particles, "
+                    << one.ghosts().size() << " ghosts");
+  CHECK(migrated > 10);
+  const auto cut_states = test::particle_states(mine, true);
+  if (world_rank() == 0)
+    CHECK(cut_states == test::particle_states(one, false));
+}
