@@ -242,6 +242,25 @@ void DistributedFluid::share_density_gradient(FluidFields& fields) {
   }
 }
 
+void DistributedFluid::share_tracker_velocities(const PerAxis<const double*>& x, std::size_t count,
+                                                const PerAxis<double*>& velocity) {
+  const int rank = world_rank();
+  std::vector<double> rows; // index, u, v of each tracker in this rank's cells
+  for (std::size_t k = 0; k < count; ++k)
+    if (plan_.owner_of(Vec(domain_.wrap(0, x[0][k]), domain_.wrap(1, x[1][k]))) == rank)
+      rows.insert(rows.end(), {static_cast<double>(k), velocity[0][k], velocity[1][k]});
+  std::vector<std::vector<double>> outgoing(static_cast<std::size_t>(world_size()));
+  for (int r = 0; r < world_size(); ++r)
+    if (r != rank)
+      outgoing[r] = rows;
+  const std::vector<double> received = exchange_rows(outgoing, 3);
+  for (std::size_t k = 0; k < received.size(); k += 3) {
+    const std::size_t t = static_cast<std::size_t>(received[k]);
+    velocity[0][t] = received[k + 1];
+    velocity[1][t] = received[k + 2];
+  }
+}
+
 std::vector<double> DistributedFluid::sum(const std::vector<double>& partials, std::size_t slots) {
   return sum_over_tiles(tiles_, partials, slots, layout_.tile_count());
 }

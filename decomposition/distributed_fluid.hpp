@@ -2,7 +2,7 @@
 // the fluid of its tiles through a step, sends its halo at every stage and its halo's
 // density gradient between the passes, migrates at the step's start and adds the tile
 // partials in one process's order, so that the run is bitwise one process's.
-// Not yet: trackers (refused by Simulation), the frames' fields, probes and surfaces.
+// Not yet: the frames' fields, probes and surfaces (refused by Simulation).
 #pragma once
 
 #include "case.hpp"
@@ -38,6 +38,8 @@ public:
   const std::vector<char>& ghosts_to_extend(const GhostParticles& ghosts) override;
   ExtensionCounts share_ghosts(GhostParticles& ghosts, const ExtensionCounts& mine) override;
   void share_density_gradient(FluidFields& fields) override;
+  void share_tracker_velocities(const PerAxis<const double*>& x, std::size_t count,
+                                const PerAxis<double*>& velocity) override;
   std::vector<double> sum(const std::vector<double>& partials, std::size_t slots) override;
   const std::vector<int>& tiles() const override { return tiles_; }
 

@@ -38,8 +38,6 @@ Simulation::Simulation(const Case& c, FluidParticles particles, std::vector<Soli
       time_step_(choose_time_step(c)),
       tracker_interpolation_(c.domain, scheme_.kernel.support(), grid_pad(c)),
       grid_(c.domain, scheme_.kernel.support(), grid_pad(c)), exchange_(std::move(exchange)) {
-  if (exchange_ && c.trackers.enabled())
-    throw std::invalid_argument("a run cut among ranks cannot carry trackers yet");
   ghosts_.layout(solids_, c.fluid.rho0 * c.resolution.dx * c.resolution.dx);
   ghost_sight_planes_ = ghosts_.sight_planes(c.h());
   TrackerSeeds seeds = seed_trackers(c, solids_);
@@ -136,11 +134,17 @@ void Simulation::evaluate(double t, const std::vector<double>& y_flat,
       stage_powers(exchange_ ? exchange_->sum(partials, slots) : sum_in_order(partials, slots),
                    solids_.size(), own_dydt);
   phases_.rhs += clock.lap();
-  if (layout_.trackers() > 0) // one process only: y and dydt are its own
+  // Every rank of a cut run carries every tracker; each one's velocity is read from the
+  // fluid by the rank that owns its cell.
+  if (layout_.trackers() > 0) {
     tracker_interpolation_.velocity(
         scheme_.kernel, grid_, {fields_.position[0].data(), fields_.position[1].data()},
         {y.u[0], y.u[1]}, fields_.volume.data(), {own.tracker[0], own.tracker[1]},
         layout_.trackers(), {own_dydt.tracker[0], own_dydt.tracker[1]});
+    if (exchange_)
+      exchange_->share_tracker_velocities({own.tracker[0], own.tracker[1]}, layout_.trackers(),
+                                          {own_dydt.tracker[0], own_dydt.tracker[1]});
+  }
   phases_.trackers += clock.lap();
 
   last_powers_ = std::move(powers);

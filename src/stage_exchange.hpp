@@ -49,6 +49,10 @@ public:
   virtual ExtensionCounts share_ghosts(GhostParticles& ghosts, const ExtensionCounts& mine) = 0;
   // After the density gradient over the points: the halo's, from their owners.
   virtual void share_density_gradient(FluidFields& fields) = 0;
+  // The velocities of the trackers (every rank carries all of them, at x): each from
+  // the rank that owns the cell it is in, which read it from its fluid.
+  virtual void share_tracker_velocities(const PerAxis<const double*>& x, std::size_t count,
+                                        const PerAxis<double*>& velocity) = 0;
   // The partials of this rank's tiles (in the order of tiles()) summed with every
   // rank's in tile order.
   virtual std::vector<double> sum(const std::vector<double>& partials, std::size_t slots) = 0;

@@ -1,7 +1,7 @@
 // A run with a body and the tank's walls cut among the ranks against one process's:
 // the paper's cylinder at D/dx = 10 from rest, started where rank 0's box ends, its ghosts extended
 // by the rank that holds their mirror nodes, every ledger row (the solids' powers and forces with
-// it) and every particle's state bitwise the same.
+// it), every particle's state and every tracker's position bitwise the same.
 #include "case_file.hpp"
 #include "decomposition/distributed_fluid.hpp"
 #include "decomposition/mpi_session.hpp"
@@ -19,7 +19,6 @@ TEST_CASE("A moving body in a walled tank cut among the ranks is bitwise one pro
   io::LoadedCase loaded = io::load_case(DELTASPH_SOURCE_DIR "/cases/cylinder.toml");
   Case& c = loaded.data;
   c.resolution.dx = c.reference.L / 10.0;
-  c.trackers = Case::Trackers{}; // not cut yet
   // The body where rank 0's box ends, so that it carries fluid across the cut.
   {
     const geometry::Scene first = geometry::build_scene(c);
@@ -44,6 +43,15 @@ TEST_CASE("A moving body in a walled tank cut among the ranks is bitwise one pro
                     << " particles migrated; " << all.size() << " particles, "
                     << one.ghosts().size() << " ghosts");
   CHECK(migrated > 10);
+  // The trackers (every rank carries them all), their velocities read by their cells'
+  // owners: the same positions on every rank and in one process.
+  REQUIRE(one.tracker_count() > 1000);
+  REQUIRE(mine.tracker_count() == one.tracker_count());
+  long trackers_differ = 0;
+  for (int a = 0; a < dim; ++a)
+    for (std::size_t k = 0; k < one.tracker_count(); ++k)
+      trackers_differ += one.state().tracker[a][k] != mine.state().tracker[a][k];
+  CHECK(sum_over_ranks(trackers_differ) == 0);
   const auto cut_states = test::particle_states(mine, true);
   if (world_rank() == 0)
     CHECK(cut_states == test::particle_states(one, false));
