@@ -7,6 +7,7 @@
 
 #include "case.hpp"
 #include "decomposition/halo_plan.hpp"
+#include "decomposition/mpi_session.hpp"
 #include "initial_conditions.hpp"
 #include "stage_exchange.hpp"
 
@@ -42,6 +43,7 @@ public:
                                 const PerAxis<double*>& velocity) override;
   std::vector<double> sum(const std::vector<double>& partials, std::size_t slots) override;
   const std::vector<int>& tiles() const override { return tiles_; }
+  std::string first_divergence(const std::string& mine) override { return first_message(mine); }
 
 private:
   Domain domain_;

@@ -34,6 +34,21 @@ long sum_over_ranks(long value) {
   return total;
 }
 
+std::string first_message(const std::string& mine) {
+  const int size = world_size();
+  const int candidate = mine.empty() ? size : world_rank();
+  int first = size;
+  MPI_Allreduce(&candidate, &first, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+  if (first == size)
+    return {};
+  int length = static_cast<int>(mine.size());
+  MPI_Bcast(&length, 1, MPI_INT, first, MPI_COMM_WORLD);
+  std::string message =
+      world_rank() == first ? mine : std::string(static_cast<std::size_t>(length), ' ');
+  MPI_Bcast(message.data(), length, MPI_CHAR, first, MPI_COMM_WORLD);
+  return message;
+}
+
 void abort_all(int status) {
   MPI_Abort(MPI_COMM_WORLD, status);
   std::abort(); // not reached

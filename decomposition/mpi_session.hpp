@@ -3,6 +3,8 @@
 // the .cpp files'; the rest of the code sees ranks as ints.
 #pragma once
 
+#include <string>
+
 namespace dsph::decomposition {
 
 class MpiSession {
@@ -19,6 +21,9 @@ int world_rank();
 int world_size();
 // The sum over the ranks of a count, on every rank.
 long sum_over_ranks(long value);
+// The message of the lowest rank whose `mine` is not empty, on every rank; empty if
+// every rank's is. Collective.
+std::string first_message(const std::string& mine);
 // Ends every rank of the job at once, with this status.
 [[noreturn]] void abort_all(int status);
 

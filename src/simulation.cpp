@@ -281,6 +281,7 @@ Simulation::BodySurface Simulation::body_surface(std::size_t k) const {
 }
 
 SimulationSnapshot Simulation::snapshot() const {
+  refuse_cut("snapshot");
   SimulationSnapshot s;
   s.t = t_;
   s.step = step_;
@@ -296,6 +297,7 @@ SimulationSnapshot Simulation::snapshot() const {
 }
 
 void Simulation::restore(const SimulationSnapshot& s) {
+  refuse_cut("restore");
   if (s.state.size() != y_.size() || s.mass.size() != mass_.size())
     throw std::invalid_argument("the snapshot holds " + std::to_string(s.mass.size()) +
                                 " fluid particles and " + std::to_string(s.state.size()) +
@@ -451,18 +453,24 @@ void Simulation::refuse_cut(const char* what) const {
 void Simulation::check_finite() const {
   const std::size_t n = layout_.fluid();
   const StateView<const double> y(layout_, y_.data());
-  for (std::size_t i = 0; i < n; ++i) {
+  std::string diverged;
+  for (std::size_t i = 0; i < n && diverged.empty(); ++i) {
     bool ok = y.rho[i] > 0.0 && std::isfinite(y.rho[i]);
     for (int a = 0; a < dim; ++a)
       ok = ok && std::isfinite(y.r[a][i]) && std::isfinite(y.u[a][i]);
     if (!ok) {
       std::ostringstream msg;
       msg << "the run diverged at t = " << t_ << " (step " << step_ << "): fluid particle " << i
-          << " at (" << y.r[0][i] << ", " << y.r[1][i] << ") has rho = " << y.rho[i] << ", u = ("
-          << y.u[0][i] << ", " << y.u[1][i] << ")";
-      throw Divergence(msg.str());
+          << (exchange_ ? " of its rank" : "") << " at (" << y.r[0][i] << ", " << y.r[1][i]
+          << ") has rho = " << y.rho[i] << ", u = (" << y.u[0][i] << ", " << y.u[1][i] << ")";
+      diverged = msg.str();
     }
   }
+  // Every rank of a cut run stops at the same step, with the first rank's message.
+  if (exchange_)
+    diverged = exchange_->first_divergence(diverged);
+  if (!diverged.empty())
+    throw Divergence(diverged);
 }
 
 } // namespace dsph

@@ -71,8 +71,9 @@ public:
   // solids: the bodies with their motion, then the walls (geometry/ lays out ghosts).
   // The trackers of c.trackers are seeded here (seed_trackers).
   // With `exchange` (stage_exchange.hpp), `particles` are this rank's own of a run cut
-  // among ranks, advanced as one process would; the frames' fields,
-  // probes and surface stresses are then refused (they read one process's fluid).
+  // among ranks, advanced as one process would; the frames' fields, probes, surface
+  // stresses and snapshots are then refused (they read or hold one process's fluid), and
+  // particles_inside_bodies counts this rank's particles only.
   Simulation(const Case& c, FluidParticles particles, std::vector<Solid> solids = {},
              std::shared_ptr<StageExchange> exchange = nullptr);
 

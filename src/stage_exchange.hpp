@@ -13,6 +13,7 @@
 #include "state.hpp"
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace dsph {
@@ -57,6 +58,9 @@ public:
   // rank's in tile order.
   virtual std::vector<double> sum(const std::vector<double>& partials, std::size_t slots) = 0;
   virtual const std::vector<int>& tiles() const = 0;
+  // At a step's end: the message of the lowest rank whose particles diverged (`mine`
+  // empty where none did), the same on every rank; empty if none did.
+  virtual std::string first_divergence(const std::string& mine) = 0;
 };
 
 } // namespace dsph

@@ -11,6 +11,8 @@
 #include <catch2/catch.hpp>
 
 #include <memory>
+#include <stdexcept>
+#include <string>
 
 using namespace dsph;
 using namespace dsph::decomposition;
@@ -52,7 +54,44 @@ TEST_CASE("A moving body in a walled tank cut among the ranks is bitwise one pro
     for (std::size_t k = 0; k < one.tracker_count(); ++k)
       trackers_differ += one.state().tracker[a][k] != mine.state().tracker[a][k];
   CHECK(sum_over_ranks(trackers_differ) == 0);
+  // What reads one process's fluid is refused, not answered wrong.
+  CHECK_THROWS_AS(mine.output_fields(), std::logic_error);
+  CHECK_THROWS_AS(mine.snapshot(), std::logic_error);
   const auto cut_states = test::particle_states(mine, true);
   if (world_rank() == 0)
     CHECK(cut_states == test::particle_states(one, false));
+}
+
+TEST_CASE("A divergence on one rank of a cut run stops every rank at one process's step") {
+  io::LoadedCase loaded = io::load_case(DELTASPH_SOURCE_DIR "/cases/cylinder.toml");
+  Case& c = loaded.data;
+  c.resolution.dx = c.reference.L / 8.0;
+  c.bodies[0].motion.velocity = Vec(20.0, 0.0); // Mach 2 for c0 = 10 U: the run blows up
+  c.trackers = Case::Trackers{};
+  const geometry::Scene scene = geometry::build_scene(c);
+  const FluidParticles all = initial_particles(c, scene.fluid);
+  Simulation one(c, all, geometry::make_solids(c, scene));
+  auto cut = std::make_shared<DistributedFluid>(c, all);
+  Simulation mine(c, cut->own_particles(), geometry::make_solids(c, scene), cut);
+  auto steps_to_divergence = [](Simulation& sim, std::string& message) {
+    for (long s = 0; s < 400; ++s) {
+      try {
+        sim.step();
+      } catch (const Divergence& d) {
+        message = d.what();
+        return s;
+      }
+    }
+    return -1L;
+  };
+  std::string one_message, cut_message;
+  const long one_step = steps_to_divergence(one, one_message);
+  const long cut_step = steps_to_divergence(mine, cut_message);
+  INFO(one_message << " | " << cut_message);
+  REQUIRE(one_step > 0);
+  CHECK(cut_step == one_step); // on every rank, the same step
+  // The same time and step in the message (the particle's index is its rank's).
+  CHECK(cut_message.substr(0, cut_message.find(':')) ==
+        one_message.substr(0, one_message.find(':')));
+  CHECK(first_message(cut_message) == cut_message); // every rank has the same message
 }
