@@ -21,7 +21,7 @@ public:
   HaloPlan(const NeighbourGrid& grid, const TilePartition& partition, int width);
 
   int owner(int cell) const { return owner_[cell]; }
-  int owner_of(const Vec& x) const { return owner_[grid_cell(x)]; }
+  int owner_of(const Vec& x) const { return owner_[grid_->cell_of(x)]; }
   // The ranks other than the owner whose halo holds the cell, ascending: [first, last).
   std::pair<const int*, const int*> receivers(int cell) const {
     return {receiver_.data() + start_[cell], receiver_.data() + start_[cell + 1]};
@@ -34,8 +34,6 @@ private:
   std::vector<int> owner_;          // of each cell
   std::vector<std::int64_t> start_; // receivers of cell c: [start_[c], start_[c + 1])
   std::vector<int> receiver_;
-
-  int grid_cell(const Vec& x) const { return grid_->cell_of(x); }
 };
 
 } // namespace dsph::decomposition

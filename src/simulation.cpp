@@ -130,9 +130,7 @@ void Simulation::evaluate(double t, const std::vector<double>& y_flat,
       }
       own_dydt.rho[k] = dydt.rho[i];
     }
-  StagePowers powers =
-      stage_powers(exchange_ ? exchange_->sum(partials, slots) : sum_in_order(partials, slots),
-                   solids_.size(), own_dydt);
+  StagePowers powers = stage_powers(sum_tiles(partials, slots), solids_.size(), own_dydt);
   phases_.rhs += clock.lap();
   // Every rank of a cut run carries every tracker; each one's velocity is read from the
   // fluid by the rank that owns its cell.
@@ -173,16 +171,12 @@ LedgerRow Simulation::make_row(double t, const std::vector<double>& y_flat,
   LedgerRow row;
   row.t = t;
   // In a step, per home tile as a decomposition adds them (the ranks' sum when cut).
-  if (exchange_)
-    row.energies = energies_from(exchange_->sum(
-        energy_partials(y, mass_.data(), layout_.fluid(), scheme_.eos, scheme_.gravity,
-                        home_tile_.data(), &exchange_->tiles(), grid_.tile_count()),
-        3));
-  else if (in_step_)
+  if (exchange_ || in_step_)
     row.energies = energies_from(
-        sum_in_order(energy_partials(y, mass_.data(), layout_.fluid(), scheme_.eos, scheme_.gravity,
-                                     home_tile_.data(), nullptr, grid_.tile_count()),
-                     3));
+        sum_tiles(energy_partials(y, mass_.data(), layout_.fluid(), scheme_.eos, scheme_.gravity,
+                                  home_tile_.data(), exchange_ ? &exchange_->tiles() : nullptr,
+                                  grid_.tile_count()),
+                  3));
   else
     row.energies = compute_energies(y, mass_.data(), layout_.fluid(), scheme_.eos, scheme_.gravity);
   row.powers = p;
@@ -442,6 +436,11 @@ void Simulation::step(bool sample_ledger) {
         case_.domain, solids_, solid_states(), {y.tracker[0], y.tracker[1]}, layout_.trackers()));
   }
   phases_.checks += clock.lap();
+}
+
+std::vector<double> Simulation::sum_tiles(const std::vector<double>& partials,
+                                          std::size_t slots) const {
+  return exchange_ ? exchange_->sum(partials, slots) : sum_in_order(partials, slots);
 }
 
 void Simulation::refuse_cut(const char* what) const {

@@ -225,6 +225,8 @@ private:
   void sort_by_cell();
   void check_finite() const;
   void refuse_cut(const char* what) const;
+  // Tile partials added in tile order: this process's, or every rank's when cut.
+  std::vector<double> sum_tiles(const std::vector<double>& partials, std::size_t slots) const;
 };
 
 } // namespace dsph
