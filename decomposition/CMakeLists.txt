@@ -14,6 +14,7 @@ find_package(MPI COMPONENTS CXX)
 if(MPI_CXX_FOUND)
   add_library(deltasph_decomposition
     distributed_fluid.cpp
+    gathered_snapshot.cpp
     mpi_session.cpp
     row_exchange.cpp
     tile_reduction.cpp)

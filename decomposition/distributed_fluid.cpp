@@ -6,6 +6,7 @@
 #include "decomposition/row_exchange.hpp"
 #include "decomposition/tile_reduction.hpp"
 #include "ledger.hpp"
+#include "phase_clock.hpp"
 #include "simulation.hpp"
 
 #include <algorithm>
@@ -25,17 +26,32 @@ std::vector<double> tile_costs(const NeighbourGrid& grid, const Domain& d,
   return cost;
 }
 
+// Adds the seconds of its scope to `total`.
+class ScopeTimer {
+public:
+  explicit ScopeTimer(double& total) : total_(total) {}
+  ~ScopeTimer() { total_ += clock_.total(); }
+  ScopeTimer(const ScopeTimer&) = delete;
+  ScopeTimer& operator=(const ScopeTimer&) = delete;
+
+private:
+  double& total_;
+  PhaseClock clock_;
+};
+
 Vec wrapped(const Domain& d, const StateView<const double>& y, std::size_t i) {
   return Vec(d.wrap(0, y.r[0][i]), d.wrap(1, y.r[1][i]));
 }
 
 } // namespace
 
-DistributedFluid::DistributedFluid(const Case& c, const FluidParticles& all)
+DistributedFluid::DistributedFluid(const Case& c, const FluidParticles& all,
+                                   Rebalancing rebalancing)
     : domain_(c.domain), layout_(c.domain, 2.0 * c.h(), grid_pad(c)),
       partition_(layout_.tiles_per_axis(), tile_costs(layout_, c.domain, all), world_size()),
       plan_(layout_, partition_, NeighbourGrid::block_radius + 1),
-      tiles_(partition_.tiles_of(world_rank())) {
+      tiles_(partition_.tiles_of(world_rank())), rebalancing_(rebalancing) {
+  cost_imbalance_ = partition_.imbalance(tile_costs(layout_, c.domain, all));
   const SchemeParameters scheme = make_scheme(c);
   StateLayout whole(all.size());
   std::vector<double> y(whole.size(), 0.0);
@@ -59,8 +75,41 @@ DistributedFluid::DistributedFluid(const Case& c, const FluidParticles& all)
     }
 }
 
+void DistributedFluid::rebalance(const StateLayout& layout, const std::vector<double>& y) {
+  const StateView<const double> v(layout, y.data());
+  auto tile = [&](double x0, double x1) {
+    return layout_.tile_of(layout_.cell_of(Vec(domain_.wrap(0, x0), domain_.wrap(1, x1))));
+  };
+  std::vector<double> fluid(static_cast<std::size_t>(layout_.tile_count()), 0.0);
+  for (std::size_t i = 0; i < layout.fluid(); ++i)
+    fluid[tile(v.r[0][i], v.r[1][i])] += 1.0;
+  // Whole counts added by MPI, exactly; the trackers and ghosts are every rank's alike:
+  // the cost is the same on every rank.
+  std::vector<double> cost = sum_counts_over_ranks(fluid);
+  for (std::size_t k = 0; k < layout.trackers(); ++k)
+    cost[tile(v.tracker[0][k], v.tracker[1][k])] += 0.25;
+  for (std::size_t t = 0; t < ghost_cost_.size(); ++t)
+    cost[t] += ghost_cost_[t];
+  cost_imbalance_ = partition_.imbalance(cost);
+  if (cost_imbalance_ <= rebalancing_.threshold)
+    return;
+  TilePartition cut(layout_.tiles_per_axis(), cost, world_size());
+  const double better = cut.imbalance(cost);
+  if (better >= cost_imbalance_)
+    return;
+  partition_ = std::move(cut);
+  plan_ = HaloPlan(layout_, partition_, NeighbourGrid::block_radius + 1);
+  tiles_ = partition_.tiles_of(world_rank());
+  cost_imbalance_ = better;
+  ++repartitions_;
+}
+
 void DistributedFluid::migrate(StateLayout& layout, std::vector<double>& y,
                                std::vector<double>& mass) {
+  // The new cut's owners take their particles in this migration.
+  if (rebalancing_.every > 0 && migrations_ > 0 && migrations_ % rebalancing_.every == 0)
+    rebalance(layout, y);
+  ++migrations_;
   const std::size_t n = layout.fluid();
   const StateView<const double> v(layout, y.data());
   std::vector<std::vector<double>> leaving(static_cast<std::size_t>(world_size()));
@@ -114,6 +163,7 @@ void DistributedFluid::sorted(const NeighbourGrid& grid) {
 
 LocalFluid& DistributedFluid::gather(const StateView<const double>& y, const double* mass,
                                      const std::vector<std::int32_t>& home) {
+  const ScopeTimer timer(exchange_s_);
   const int rank = world_rank();
   const std::size_t n = id_.size();
   std::vector<std::vector<double>> outgoing(static_cast<std::size_t>(world_size()));
@@ -182,14 +232,18 @@ LocalFluid& DistributedFluid::gather(const StateView<const double>& y, const dou
 const std::vector<char>& DistributedFluid::ghosts_to_extend(const GhostParticles& ghosts) {
   const int rank = world_rank();
   extend_.assign(ghosts.size(), 0);
-  for (std::size_t g = 0; g < ghosts.size(); ++g)
-    extend_[g] =
-        plan_.owner(layout_.cell_of(Vec(ghosts.mirror[0][g], ghosts.mirror[1][g]))) == rank;
+  ghost_cost_.assign(static_cast<std::size_t>(layout_.tile_count()), 0.0);
+  for (std::size_t g = 0; g < ghosts.size(); ++g) {
+    const int cell = layout_.cell_of(Vec(ghosts.mirror[0][g], ghosts.mirror[1][g]));
+    extend_[g] = plan_.owner(cell) == rank;
+    ghost_cost_[layout_.tile_of(cell)] += 0.4;
+  }
   return extend_;
 }
 
 ExtensionCounts DistributedFluid::share_ghosts(GhostParticles& ghosts,
                                                const ExtensionCounts& mine) {
+  const ScopeTimer timer(exchange_s_);
   // Each extended ghost to every other rank: its index, p, rho, V, u^C, u^V.
   constexpr std::size_t width = 4 + 2 * dim;
   std::vector<double> rows;
@@ -218,6 +272,7 @@ ExtensionCounts DistributedFluid::share_ghosts(GhostParticles& ghosts,
 }
 
 void DistributedFluid::share_density_gradient(FluidFields& fields) {
+  const ScopeTimer timer(exchange_s_);
   const bool shift = !fields.shift_velocity[0].empty();
   const std::size_t width = shift ? 2 * dim : dim;
   std::vector<std::vector<double>> outgoing(sent_.size());
@@ -244,6 +299,7 @@ void DistributedFluid::share_density_gradient(FluidFields& fields) {
 
 void DistributedFluid::share_tracker_velocities(const PerAxis<const double*>& x, std::size_t count,
                                                 const PerAxis<double*>& velocity) {
+  const ScopeTimer timer(exchange_s_);
   const int rank = world_rank();
   std::vector<double> rows; // index, u, v of each tracker in this rank's cells
   for (std::size_t k = 0; k < count; ++k)
@@ -262,6 +318,7 @@ void DistributedFluid::share_tracker_velocities(const PerAxis<const double*>& x,
 }
 
 std::vector<double> DistributedFluid::sum(const std::vector<double>& partials, std::size_t slots) {
+  const ScopeTimer timer(exchange_s_);
   return sum_over_tiles(tiles_, partials, slots, layout_.tile_count());
 }
 

@@ -2,7 +2,6 @@
 // the fluid of its tiles through a step, sends its halo at every stage and its halo's
 // density gradient between the passes, migrates at the step's start and adds the tile
 // partials in one process's order, so that the run is bitwise one process's.
-// Not yet: the frames' fields, probes and surfaces (refused by Simulation).
 #pragma once
 
 #include "case.hpp"
@@ -15,21 +14,42 @@
 
 namespace dsph::decomposition {
 
+// When the tiles are cut again, by the cost of where things are now (the moving body
+// drags its ghosts and trackers along the tank): every `every` steps (0: never), if the
+// largest rank's cost is above `threshold` times the mean and a new cut lowers it. A
+// tile's cost is its fluid particles, a quarter of its trackers and 0.4 of the ghosts
+// whose mirror nodes it holds: what a tracker's interpolation and a ghost's extension
+// cost beside a fluid particle's two passes in callgrind's profile of the cylinder.
+struct Rebalancing {
+  long every = 20;
+  double threshold = 1.05;
+};
+
 class DistributedFluid : public StageExchange {
 public:
   // `all`: every fluid particle of the case in one process's initial order (every rank
   // builds the same scene). The tiles are cut by their particles.
-  DistributedFluid(const Case& c, const FluidParticles& all);
+  DistributedFluid(const Case& c, const FluidParticles& all, Rebalancing rebalancing = {});
 
   // This rank's particles, in the order of `all`: what its Simulation starts from.
   FluidParticles own_particles() const { return own_start_; }
   // The own particles' indices in `all`, in the order of the Simulation's state.
   const std::vector<long>& own_ids() const { return id_; }
+  // Their keys (order_keys.hpp): their places in one process's order now.
+  const std::vector<std::uint64_t>& own_keys() const { return key_; }
   const TilePartition& partition() const { return partition_; }
   // Particles that left this rank in the migrations so far, and halo rows it sent at
   // the last stage.
   long migrated() const { return migrated_; }
   long halo_sent() const { return halo_sent_; }
+  // Times the tiles were cut again, and the largest rank's cost over the mean at the
+  // last look (at the start: the first cut's, of the fluid alone).
+  long repartitions() const { return repartitions_; }
+  double cost_imbalance() const { return cost_imbalance_; }
+  // Wall seconds spent in the exchanges of the stages so far (the halo, the ghosts, the
+  // density gradient, the trackers, the sums: packing, sending, waiting for the other
+  // ranks, unpacking): a rank's stage time less this is what its own cut costs.
+  double exchange_s() const { return exchange_s_; }
 
   Energies initial_energies() const override { return initial_; }
   void migrate(StateLayout& layout, std::vector<double>& y, std::vector<double>& mass) override;
@@ -46,6 +66,9 @@ public:
   std::string first_divergence(const std::string& mine) override { return first_message(mine); }
 
 private:
+  // At a migration: the tiles cut again if `rebalancing_` says so (collective).
+  void rebalance(const StateLayout& layout, const std::vector<double>& y);
+
   Domain domain_;
   NeighbourGrid layout_; // the simulation's grid layout: cells, tiles
   TilePartition partition_;
@@ -60,6 +83,11 @@ private:
   std::vector<std::int32_t> halo_place_;        // where each halo particle is among the points
   std::vector<char> extend_;                    // the ghosts this rank extends
   long migrated_ = 0, halo_sent_ = 0;
+  Rebalancing rebalancing_;
+  long migrations_ = 0, repartitions_ = 0;
+  double cost_imbalance_ = 1.0;
+  std::vector<double> ghost_cost_; // of each tile, from the mirror nodes of the last stage
+  double exchange_s_ = 0.0;
 };
 
 } // namespace dsph::decomposition

@@ -16,6 +16,12 @@ MpiSession::~MpiSession() {
   MPI_Finalize();
 }
 
+bool mpi_started() {
+  int started = 0;
+  MPI_Initialized(&started);
+  return started != 0;
+}
+
 int world_rank() {
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
@@ -32,6 +38,26 @@ long sum_over_ranks(long value) {
   long total = 0;
   MPI_Allreduce(&value, &total, 1, MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
   return total;
+}
+
+long max_over_ranks(long value) {
+  long largest = 0;
+  MPI_Allreduce(&value, &largest, 1, MPI_LONG, MPI_MAX, MPI_COMM_WORLD);
+  return largest;
+}
+
+std::vector<double> sum_counts_over_ranks(const std::vector<double>& values) {
+  std::vector<double> total(values.size(), 0.0);
+  MPI_Allreduce(values.data(), total.data(), static_cast<int>(values.size()), MPI_DOUBLE, MPI_SUM,
+                MPI_COMM_WORLD);
+  return total;
+}
+
+void broadcast_from_first(std::vector<double>& values) {
+  long size = static_cast<long>(values.size());
+  MPI_Bcast(&size, 1, MPI_LONG, 0, MPI_COMM_WORLD);
+  values.resize(static_cast<std::size_t>(size));
+  MPI_Bcast(values.data(), static_cast<int>(size), MPI_DOUBLE, 0, MPI_COMM_WORLD);
 }
 
 std::string first_message(const std::string& mine) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace dsph::decomposition {
 
@@ -17,10 +18,19 @@ public:
   MpiSession& operator=(const MpiSession&) = delete;
 };
 
+// Whether MPI has been started in this process (by an MpiSession).
+bool mpi_started();
 int world_rank();
 int world_size();
 // The sum over the ranks of a count, on every rank.
 long sum_over_ranks(long value);
+// The largest over the ranks of a count, on every rank.
+long max_over_ranks(long value);
+// The element-wise sum over the ranks, on every rank. Exact for whole numbers below 2^53
+// (counts); other values would depend on MPI's order of addition.
+std::vector<double> sum_counts_over_ranks(const std::vector<double>& values);
+// Rank 0's values, on every rank (the others' `values` are replaced). Collective.
+void broadcast_from_first(std::vector<double>& values);
 // The message of the lowest rank whose `mine` is not empty, on every rank; empty if
 // every rank's is. Collective.
 std::string first_message(const std::string& mine);

@@ -86,6 +86,9 @@ void write_summary(const std::filesystem::path& path, const RunSummary& s) {
   if (s.force_statistics)
     j["force_statistics"] = force_statistics_json(*s.force_statistics);
   j["threads"] = s.threads;
+  j["ranks"] = s.ranks;
+  j["rank_imbalance"] = s.rank_imbalance;
+  j["repartitions"] = s.repartitions;
   if (!s.message.empty())
     j["message"] = s.message;
   j["version"] = version;

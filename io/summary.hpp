@@ -46,7 +46,11 @@ struct RunSummary {
   long long tracker_projections = 0; // trackers moved out of a body or back into the tank
   long restarted_from_step = -1;     // -1: not a restart
   std::string last_checkpoint;       // empty: none written
-  int threads = 1;
+  int threads = 1;                   // a rank
+  int ranks = 1;                     // MPI ranks the run was cut among
+  // Max over mean of the ranks' stage times less their exchanges (1 for one rank).
+  double rank_imbalance = 1.0;
+  long repartitions = 0; // times the ranks' tiles were cut again to follow the load
   std::string message;
   // Over [analysis] window, when the run has bodies and samples enough in it.
   std::optional<ForceStatistics> force_statistics;

@@ -63,12 +63,27 @@ Simulation::Simulation(const Case& c, FluidParticles particles, std::vector<Soli
       v.resize(n);
   initial_ = exchange_ ? exchange_->initial_energies()
                        : compute_energies(state(), mass_.data(), n, scheme_.eos, scheme_.gravity);
+  if (exchange_)
+    home_tiles_now();
+}
+
+void Simulation::home_tiles_now() {
+  const std::size_t n = layout_.fluid();
+  const StateView<const double> y = state();
+  home_tile_.resize(n);
+  home_tiles_fresh_ = true;
+  for (std::size_t i = 0; i < n; ++i)
+    home_tile_[i] = grid_.tile_of(
+        grid_.cell_of(Vec(case_.domain.wrap(0, y.r[0][i]), case_.domain.wrap(1, y.r[1][i]))));
 }
 
 void Simulation::evaluate(double t, const std::vector<double>& y_flat,
                           std::vector<double>& dydt_flat, int stage) {
   const StateView<const double> own(layout_, y_flat.data());
   const StateView<double> own_dydt(layout_, dydt_flat.data());
+  if (exchange_ && !in_step_ && !home_tiles_fresh_)
+    throw std::logic_error("a run cut among ranks is evaluated outside a step only before its "
+                           "first step (its particles have left their owners' tiles since)");
   PhaseClock clock;
   // The points the passes see: this process's particles, or a rank's own particles and
   // its halo's, computing only its own (their home tiles; the halo's are -1).
@@ -275,7 +290,6 @@ Simulation::BodySurface Simulation::body_surface(std::size_t k) const {
 }
 
 SimulationSnapshot Simulation::snapshot() const {
-  refuse_cut("snapshot");
   SimulationSnapshot s;
   s.t = t_;
   s.step = step_;
@@ -291,7 +305,6 @@ SimulationSnapshot Simulation::snapshot() const {
 }
 
 void Simulation::restore(const SimulationSnapshot& s) {
-  refuse_cut("restore");
   if (s.state.size() != y_.size() || s.mass.size() != mass_.size())
     throw std::invalid_argument("the snapshot holds " + std::to_string(s.mass.size()) +
                                 " fluid particles and " + std::to_string(s.state.size()) +
@@ -307,6 +320,8 @@ void Simulation::restore(const SimulationSnapshot& s) {
   max_identity_residual_ = s.max_identity_residual;
   max_eq17_residual_ = s.max_eq17_residual;
   stages_evaluated_ = s.stages_evaluated;
+  if (exchange_)
+    home_tiles_now();
 }
 
 StagePowers Simulation::derivative(std::vector<double>& dydt) {
@@ -424,6 +439,7 @@ void Simulation::step(bool sample_ledger) {
              evaluate(t, y, dydt, s);
            });
   in_step_ = false;
+  home_tiles_fresh_ = false;
   sample_this_step_ = false;
   ++step_;
   t_ = step_ * dt; // no drift of the stage times over long runs

@@ -71,9 +71,10 @@ public:
   // solids: the bodies with their motion, then the walls (geometry/ lays out ghosts).
   // The trackers of c.trackers are seeded here (seed_trackers).
   // With `exchange` (stage_exchange.hpp), `particles` are this rank's own of a run cut
-  // among ranks, advanced as one process would; the frames' fields, probes, surface
-  // stresses and snapshots are then refused (they read or hold one process's fluid), and
-  // particles_inside_bodies counts this rank's particles only.
+  // among ranks, advanced as one process would; the frames' fields, probes and surface
+  // stresses are then refused (they read one process's fluid: gather a snapshot to one
+  // process for them, decomposition/gathered_snapshot.hpp), snapshots and restores hold
+  // this rank's particles, and particles_inside_bodies counts this rank's only.
   Simulation(const Case& c, FluidParticles particles, std::vector<Solid> solids = {},
              std::shared_ptr<StageExchange> exchange = nullptr);
 
@@ -198,6 +199,7 @@ private:
   // so that a restart, which has no sort behind it, repeats them bit for bit.
   std::vector<std::int32_t> home_tile_;
   bool in_step_ = false;
+  bool home_tiles_fresh_ = false;  // a cut run's home tiles are its cells' (home_tiles_now)
   std::vector<RigidState> states_; // of each solid at the stage being evaluated
   OtherPoints ghost_points_;       // the ghost grid of the last evaluated stage
   OutputFields output_;
@@ -225,6 +227,9 @@ private:
   void sort_by_cell();
   void check_finite() const;
   void refuse_cut(const char* what) const;
+  // A cut run outside a step: each particle's home tile is that of its cell now, as one
+  // process sums an evaluation outside a step.
+  void home_tiles_now();
   // Tile partials added in tile order: this process's, or every rank's when cut.
   std::vector<double> sum_tiles(const std::vector<double>& partials, std::size_t slots) const;
 };

@@ -2,7 +2,7 @@
 add_executable(deltasph main.cpp cli.cpp progress.cpp run_command.cpp check_command.cpp
                         convergence_command.cpp analyse_command.cpp flow_defaults.cpp force_report.cpp
                         output_frames.cpp probe_sampler.cpp
-                        run_checkpoint.cpp penetration_record.cpp signals.cpp)
+                        run_checkpoint.cpp penetration_record.cpp run_simulation.cpp signals.cpp)
 # The plots and field pictures on their own, so that tests/render can read their pixels
 # back.
 add_library(deltasph_ledger_plots STATIC ledger_plots.cpp surface_output.cpp pictures.cpp
@@ -12,3 +12,8 @@ target_link_libraries(deltasph_ledger_plots PUBLIC deltasph_core deltasph_io del
 target_link_libraries(deltasph PRIVATE deltasph_ledger_plots deltasph_io deltasph_geometry
                                        deltasph_render deltasph_core)
 deltasph_enable_rendering(deltasph)
+# Under mpirun, a run cut among the ranks (decomposition/), when MPI was found.
+if(TARGET deltasph_decomposition)
+  target_link_libraries(deltasph PRIVATE deltasph_decomposition)
+  target_compile_definitions(deltasph PRIVATE DELTASPH_MPI=1)
+endif()

@@ -2,6 +2,7 @@
 // and the observed convergence of the extra power terms of eq. (18).
 #include "commands.hpp"
 #include "flow_defaults.hpp"
+#include "run_simulation.hpp"
 
 #include "atomic_file.hpp"
 #include "csv_table.hpp"
@@ -86,10 +87,12 @@ int convergence_command(const Options& options) {
     if (options.reuse)
       ledger = finished_run(out / name, loaded.resolved_toml);
     if (ledger) {
-      std::fprintf(stderr, "deltasph convergence: D/dx = %g: reusing the finished run in %s\n",
-                   resolution, (out / name).string().c_str());
+      if (first_rank())
+        std::fprintf(stderr, "deltasph convergence: D/dx = %g: reusing the finished run in %s\n",
+                     resolution, (out / name).string().c_str());
     } else {
-      std::fprintf(stderr, "deltasph convergence: D/dx = %g\n", resolution);
+      if (first_rank())
+        std::fprintf(stderr, "deltasph convergence: D/dx = %g\n", resolution);
       RunOutcome run = run_case(loaded, out / name);
       if (run.status != 0)
         return run.status;
@@ -99,6 +102,8 @@ int convergence_command(const Options& options) {
     runs.push_back({resolution, *ledger});
     plotted = loaded.data;
   }
+  if (!first_rank()) // the runs were cut among the ranks; the first writes the table
+    return 0;
   const char* terms[4] = {"dP_V", "dP_P", "dP_C", "dP_P+dP_C"};
   std::vector<std::string> columns = {"D_over_dx"};
   for (const char* t : terms) {

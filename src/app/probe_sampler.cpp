@@ -22,10 +22,8 @@ ProbeSampler::ProbeSampler(const Case& c, const LedgerHistory& rows)
     last_.at(static_cast<std::size_t>(row[kProbe])) = row[kTime];
 }
 
-void ProbeSampler::sample(Simulation& sim, bool ledger_sample, bool end, LedgerHistory& rows) {
-  const double t = sim.time();
+std::vector<std::size_t> ProbeSampler::due(double t, bool ledger_sample, bool end) const {
   std::vector<std::size_t> due;
-  std::vector<Vec> points;
   for (std::size_t k = 0; k < case_.probes.size(); ++k) {
     const Case::Probe& probe = case_.probes[k];
     if (last_[k] == t)
@@ -34,13 +32,20 @@ void ProbeSampler::sample(Simulation& sim, bool ledger_sample, bool end, LedgerH
         end || (probe.every > 0.0
                     ? last_[k] < 0.0 || multiples(t, probe.every) > multiples(last_[k], probe.every)
                     : ledger_sample);
-    if (!now)
-      continue;
-    due.push_back(k);
-    points.insert(points.end(), probe.points.begin(), probe.points.end());
+    if (now)
+      due.push_back(k);
   }
+  return due;
+}
+
+void ProbeSampler::sample(Simulation& sim, const std::vector<std::size_t>& due,
+                          LedgerHistory& rows) const {
   if (due.empty())
     return;
+  const double t = sim.time();
+  std::vector<Vec> points;
+  for (const std::size_t k : due)
+    points.insert(points.end(), case_.probes[k].points.begin(), case_.probes[k].points.end());
   const std::vector<ProbeValues> values = sim.probe(points);
   std::size_t at = 0;
   for (const std::size_t k : due) {
@@ -50,8 +55,12 @@ void ProbeSampler::sample(Simulation& sim, bool ledger_sample, bool end, LedgerH
       rows.rows.push_back({t, static_cast<double>(k), static_cast<double>(j), probe.points[j][0],
                            probe.points[j][1], v.u, v.v, v.p, v.omega});
     }
-    last_[k] = t;
   }
+}
+
+void ProbeSampler::done(const std::vector<std::size_t>& due, double t) {
+  for (const std::size_t k : due)
+    last_[k] = t;
 }
 
 } // namespace dsph::app

@@ -16,10 +16,14 @@ public:
   // rows: what the run has kept so far (a restart's), to know when each probe was last read.
   ProbeSampler(const Case& c, const LedgerHistory& rows);
 
-  // Reads the probes that are due at the simulation's time into rows: a probe with every = 0
-  // at each ledger sample (ledger_sample), the others at the first step on or after each
-  // multiple of `every`; at the end (end) every probe not yet read at this time.
-  void sample(Simulation& sim, bool ledger_sample, bool end, LedgerHistory& rows);
+  // The probes due at time t: a probe with every = 0 at each ledger sample
+  // (ledger_sample), the others at the first step on or after each multiple of `every`; at
+  // the end (end) every probe not yet read at this time.
+  std::vector<std::size_t> due(double t, bool ledger_sample, bool end) const;
+  // Reads the due probes at the simulation's state into rows.
+  void sample(Simulation& sim, const std::vector<std::size_t>& due, LedgerHistory& rows) const;
+  // The due probes have been read at time t (by this process or by another rank).
+  void done(const std::vector<std::size_t>& due, double t);
 
 private:
   const Case& case_;

@@ -6,9 +6,10 @@
 
 namespace dsph::app {
 
-Progress::Progress(long total_steps, double end_time, long first_step)
+Progress::Progress(long total_steps, double end_time, long first_step, bool shown)
     : total_(total_steps), first_(first_step), end_(end_time),
-      start_(std::chrono::steady_clock::now()), last_(start_), tty_(::isatty(STDERR_FILENO)) {}
+      start_(std::chrono::steady_clock::now()), last_(start_), tty_(::isatty(STDERR_FILENO)),
+      shown_(shown) {}
 
 double Progress::elapsed_s() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
@@ -28,6 +29,8 @@ void Progress::finish(long step, double t) {
 }
 
 void Progress::print(long step, double t, bool final) {
+  if (!shown_)
+    return;
   const double elapsed = elapsed_s();
   const double rate = elapsed > 0 ? (step - first_) / elapsed : 0.0;
   const double eta = rate > 0 ? (total_ - step) / rate : 0.0;

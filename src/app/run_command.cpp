@@ -25,6 +25,7 @@
 #include "pictures.hpp"
 #include "progress.hpp"
 #include "run_checkpoint.hpp"
+#include "run_simulation.hpp"
 #include "signals.hpp"
 #include "simulation.hpp"
 #include "summary.hpp"
@@ -114,17 +115,58 @@ int run_command(const Options& options) {
       .status;
 }
 
+// The tables and series of a run's folder, held by the rank that writes them. They hold
+// what the run wrote before its checkpoint, and go on from there.
+struct RunFiles {
+  RunFiles(const std::filesystem::path& out, const RunRecord& record, bool bodies, bool trackers)
+      : ledger_csv(out / "ledger.csv", record.ledger.columns),
+        forces_csv(out / "forces.csv", record.forces.columns),
+        ledger_h5(out / "ledger.h5", record.ledger.columns, record.ledger.rows),
+        particles(out, "particles") {
+    for (const std::vector<double>& row : record.ledger.rows)
+      ledger_csv.append(row);
+    for (const std::vector<double>& row : record.forces.rows)
+      forces_csv.append(row);
+    if (bodies)
+      body.emplace(out, "body");
+    if (trackers)
+      tracker.emplace(out, "trackers");
+  }
+  void resume(const RunRecord& record) {
+    particles.resume(record.particle_frames);
+    if (body)
+      body->resume(record.body_frames);
+    if (tracker)
+      tracker->resume(record.tracker_frames);
+  }
+  io::CsvTable ledger_csv, forces_csv;
+  io::LedgerH5 ledger_h5;
+  io::VtkSeries particles;
+  std::optional<io::VtkSeries> body, tracker;
+};
+
 RunOutcome run_case(const io::LoadedCase& loaded, const std::filesystem::path& out,
                     const Restart* restart) {
   const Case& c = loaded.data;
   const geometry::Scene scene =
       geometry::build_scene(c); // checks the geometry before anything runs
-  std::vector<Solid> solids = geometry::make_solids(c, scene);
+  const std::vector<Solid> solids = geometry::make_solids(c, scene);
   const TimeStep steps = choose_time_step(c);
   check_motion_clearance(solids, c.domain, kernel_clearance(c), steps.dt,
                          steps.steps); // and the bodies' paths
   check_probes(c, solids);
-  Simulation sim(c, initial_particles(c, scene.fluid), std::move(solids));
+  // One process, or this rank's part of a run cut among the ranks (run_simulation.hpp).
+  std::optional<RunSimulation> run;
+  try {
+    run.emplace(c, initial_particles(c, scene.fluid), solids,
+                restart ? &restart->checkpoint.simulation : nullptr);
+  } catch (const std::invalid_argument& e) {
+    if (!restart)
+      throw;
+    throw InputError(restart->file.string() + ": " + e.what());
+  }
+  Simulation& sim = run->stepper();
+  const bool writer = first_rank();
   const TimeStep& ts = sim.time_step();
   RunRecord record(c.time.vtu_every, c.time.png_every, c.time.checkpoint_every, ts.dt);
   record.ledger.columns = ledger_columns(sim.solid_names());
@@ -133,11 +175,6 @@ RunOutcome run_case(const io::LoadedCase& loaded, const std::filesystem::path& o
     record.probes.columns = io::probe_columns();
   if (restart) {
     const RunCheckpoint& cp = restart->checkpoint;
-    try {
-      sim.restore(cp.simulation);
-    } catch (const std::invalid_argument& e) {
-      throw InputError(restart->file.string() + ": " + e.what());
-    }
     if (cp.run.ledger.columns != record.ledger.columns ||
         cp.run.forces.columns != record.forces.columns ||
         cp.run.probes.columns != record.probes.columns)
@@ -160,52 +197,50 @@ RunOutcome run_case(const io::LoadedCase& loaded, const std::filesystem::path& o
         throw InputError(restart->file.string() + ": " + (out / name).string() +
                          ".pvd is missing: a restart continues the run in its own folder (the "
                          "one that holds checkpoints/); give it with --out, or copy it first");
-  std::filesystem::create_directories(out);
-  write_file_atomically((out / "case.toml").string(), loaded.resolved_toml);
-  std::fprintf(stderr,
-               "deltasph: %s, %zu fluid and %zu ghost particles, %zu trackers, dt = %.4g s (%s "
-               "limit), %ld steps -> %s\n",
-               c.name.c_str(), sim.fluid_count(), sim.ghosts().size(), sim.tracker_count(), ts.dt,
-               ts.limited_by.c_str(), ts.steps, out.string().c_str());
-  if (restart)
-    std::fprintf(stderr, "deltasph: restarting from %s at t = %.6g (step %ld)\n",
-                 restart->file.string().c_str(), sim.time(), sim.step_index());
-
-  // Tables and series hold what the run wrote before its checkpoint, and go on from there.
-  io::CsvTable ledger_csv(out / "ledger.csv", record.ledger.columns);
-  io::CsvTable forces_csv(out / "forces.csv", record.forces.columns);
-  for (const std::vector<double>& row : record.ledger.rows)
-    ledger_csv.append(row);
-  for (const std::vector<double>& row : record.forces.rows)
-    forces_csv.append(row);
-  io::LedgerH5 ledger_h5(out / "ledger.h5", record.ledger.columns, record.ledger.rows);
-  io::VtkSeries particles(out, "particles");
-  std::optional<io::VtkSeries> bodies, trackers;
-  if (!c.bodies.empty())
-    bodies.emplace(out, "body");
-  if (sim.tracker_count() > 0)
-    trackers.emplace(out, "trackers");
-  if (restart) {
-    particles.resume(record.particle_frames);
-    if (bodies)
-      bodies->resume(record.body_frames);
-    if (trackers)
-      trackers->resume(record.tracker_frames);
+  std::optional<RunFiles> files;
+  if (writer) {
+    std::filesystem::create_directories(out);
+    write_file_atomically((out / "case.toml").string(), loaded.resolved_toml);
+    std::fprintf(stderr,
+                 "deltasph: %s, %zu fluid and %zu ghost particles, %zu trackers, dt = %.4g s (%s "
+                 "limit), %ld steps%s -> %s\n",
+                 c.name.c_str(), run->fluid_count(), sim.ghosts().size(), sim.tracker_count(),
+                 ts.dt, ts.limited_by.c_str(), ts.steps,
+                 rank_count() > 1 ? (", " + std::to_string(rank_count()) + " ranks").c_str() : "",
+                 out.string().c_str());
+    if (restart)
+      std::fprintf(stderr, "deltasph: restarting from %s at t = %.6g (step %ld)\n",
+                   restart->file.string().c_str(), sim.time(), sim.step_index());
+    files.emplace(out, record, !c.bodies.empty(), sim.tracker_count() > 0);
+    if (restart)
+      files->resume(record);
   }
 
   ProbeSampler probes(c, record.probes);
   std::vector<std::string> probe_names;
   for (const Case::Probe& p : c.probes)
     probe_names.push_back(p.name);
-  auto write_probes = [&] { io::write_probe_files(out, probe_names, record.probes.rows); };
+  auto write_probes = [&] {
+    if (writer)
+      io::write_probe_files(out, probe_names, record.probes.rows);
+  };
+  // The probes read the fluid of one process; only the first rank keeps their rows.
+  auto sample_probes = [&](bool ledger_sample, bool end) {
+    const std::vector<std::size_t> due = probes.due(sim.time(), ledger_sample, end);
+    if (due.empty())
+      return;
+    run->with_whole([&](Simulation& whole) { probes.sample(whole, due, record.probes); });
+    probes.done(due, sim.time());
+  };
 
   io::RunSummary summary;
   summary.case_name = c.name;
-  summary.fluid_particles = sim.fluid_count();
+  summary.fluid_particles = run->fluid_count();
   summary.ghost_particles = sim.ghosts().size();
   summary.trackers = sim.tracker_count();
   summary.dt = ts.dt;
   summary.threads = thread_count();
+  summary.ranks = rank_count();
   summary.restarted_from_step = restart ? sim.step_index() : -1;
   // Frames every time.vtu_every and pictures every time.png_every, and both at the end.
   const bool pictures = c.render.enabled && !c.render.fields.empty();
@@ -219,76 +254,92 @@ RunOutcome run_case(const io::LoadedCase& loaded, const std::filesystem::path& o
     if (!vtu && !png)
       return;
     PhaseClock clock;
-    const io::ParticleFrame frame = particle_frame(sim);
-    io::OutlineFrame outlines = outline_frame(sim);
-    const std::vector<SurfaceTable> surfaces = surface_tables(sim);
-    add_surface_distributions(surfaces, outlines);
-    const io::TrackerFrame tracker_points = tracker_frame(sim);
-    if (vtu) {
-      particles.write(frame);
-      record.particle_frames = particles.frames();
-      if (bodies) {
-        write_surface_csv(surfaces, out, bodies->frames());
-        bodies->write(outlines);
-        record.body_frames = bodies->frames();
+    run->with_whole([&](Simulation& whole) {
+      const io::ParticleFrame frame = particle_frame(whole);
+      io::OutlineFrame outlines = outline_frame(whole);
+      const std::vector<SurfaceTable> surfaces = surface_tables(whole);
+      add_surface_distributions(surfaces, outlines);
+      const io::TrackerFrame tracker_points = tracker_frame(whole);
+      if (vtu) {
+        files->particles.write(frame);
+        record.particle_frames = files->particles.frames();
+        if (files->body) {
+          write_surface_csv(surfaces, out, files->body->frames());
+          files->body->write(outlines);
+          record.body_frames = files->body->frames();
+        }
+        if (files->tracker) {
+          files->tracker->write(tracker_points);
+          record.tracker_frames = files->tracker->frames();
+        }
+        summary.output_times.frames_s += clock.lap();
       }
-      if (trackers) {
-        trackers->write(tracker_points);
-        record.tracker_frames = trackers->frames();
+      if (png) {
+        draw_pictures(c, frame, outlines, whole.fluid_count(), &tracker_points, out / "png",
+                      record.pictures);
+        if (!surfaces.empty())
+          draw_surface_plot(c, surfaces, out / "png", record.pictures);
+        summary.output_times.pictures_s += clock.lap();
       }
+    });
+    if (vtu)
       record.vtu.done(t);
-      summary.output_times.frames_s += clock.lap();
-    }
     if (png) {
-      draw_pictures(c, frame, outlines, sim.fluid_count(), &tracker_points, out / "png",
-                    record.pictures);
-      if (!surfaces.empty())
-        draw_surface_plot(c, surfaces, out / "png", record.pictures);
       ++record.pictures;
       record.png.done(t);
-      summary.output_times.pictures_s += clock.lap();
     }
   };
 
   // A restarted run's last good checkpoint is the one it started from until it writes
   // another.
   std::filesystem::path last_checkpoint = restart ? restart->file : std::filesystem::path{};
-  // The files on disk agree with the checkpoint: the tables are flushed first.
+  // The files on disk agree with the checkpoint: the tables are flushed first. Whatever
+  // the ranks, the checkpoint holds one process's state.
   auto save_checkpoint = [&] {
     PhaseClock clock;
     record.checkpoint.done(sim.time());
-    ledger_csv.flush();
-    forces_csv.flush();
-    write_probes();
     last_checkpoint = checkpoint_path(out, sim.step_index());
-    write_run_checkpoint(last_checkpoint, loaded.resolved_toml, sim, record);
+    run->with_whole([&](Simulation& whole) {
+      files->ledger_csv.flush();
+      files->forces_csv.flush();
+      write_probes();
+      write_run_checkpoint(last_checkpoint, loaded.resolved_toml, whole, record);
+    });
     summary.output_times.checkpoints_s += clock.lap();
   };
-  auto record_row = [&](const LedgerRow& row) {
+  // known: the row is this process's (the last row of a cut run is the first rank's alone).
+  auto record_row = [&](const LedgerRow& row, bool known) {
     PhaseClock clock;
+    const Simulation::Penetration inside =
+        run->particles_inside_bodies(kGrazingDepth * c.resolution.dx);
+    if (!known)
+      return;
     const std::vector<double> values = ledger_values(row);
-    ledger_csv.append(values);
-    ledger_h5.append(values);
     record.ledger.rows.push_back(values);
     record.forces.rows.push_back(force_values(sim, row));
-    forces_csv.append(record.forces.rows.back());
-    note_penetration(sim.particles_inside_bodies(kGrazingDepth * c.resolution.dx), sim, row.t,
-                     record);
+    if (writer) {
+      files->ledger_csv.append(values);
+      files->ledger_h5.append(values);
+      files->forces_csv.append(record.forces.rows.back());
+      note_penetration(inside, sim, row.t, record);
+    }
     summary.output_times.ledger_s += clock.lap();
   };
 
   RunOutcome outcome;
-  Progress progress(ts.steps, c.time.end, sim.step_index());
+  Progress progress(ts.steps, c.time.end, sim.step_index(), writer);
   const InterruptGuard interrupts;
   int status = 0;
   try {
     write_outputs(false);
-    while (sim.step_index() < ts.steps && InterruptGuard::received() == 0) {
+    int signal = 0;
+    while (sim.step_index() < ts.steps &&
+           (signal = run->agreed_signal(InterruptGuard::received())) == 0) {
       const bool sample = sim.step_index() % c.time.ledger_every_steps == 0;
-      probes.sample(sim, sample, false, record.probes); // at the state the ledger row is of
+      sample_probes(sample, false); // at the state the ledger row is of
       sim.step(sample);
       if (sample)
-        record_row(sim.sampled_row());
+        record_row(sim.sampled_row(), true);
       if (sim.step_index() < ts.steps) {
         write_outputs(false);
         if (record.checkpoint.due(sim.time()))
@@ -296,38 +347,49 @@ RunOutcome run_case(const io::LoadedCase& loaded, const std::filesystem::path& o
       }
       progress.update(sim.step_index(), sim.time());
     }
-    if (const int signal = InterruptGuard::received()) {
+    if (signal != 0) {
       save_checkpoint();
-      std::fprintf(stderr,
-                   "\ndeltasph: stopped by %s at t = %.6g (step %ld); to continue:\n  deltasph run "
-                   "--restart %s\n",
-                   signal == SIGINT ? "SIGINT" : "SIGTERM", sim.time(), sim.step_index(),
-                   last_checkpoint.string().c_str());
+      if (writer)
+        std::fprintf(stderr,
+                     "\ndeltasph: stopped by %s at t = %.6g (step %ld); to continue:\n  deltasph "
+                     "run --restart %s\n",
+                     signal == SIGINT ? "SIGINT" : "SIGTERM", sim.time(), sim.step_index(),
+                     last_checkpoint.string().c_str());
       summary.status = "interrupted";
       summary.message = "stopped by a signal; checkpoint " + last_checkpoint.string();
       status = 128 + signal;
     } else {
-      const LedgerRow last = sim.current_row();
-      record_row(last);
-      probes.sample(sim, true, true, record.probes);
+      LedgerRow last;
+      run->with_whole([&](Simulation& whole) {
+        last = whole.current_row();
+        summary.final_relative_balance_residual = relative_balance(last, whole.initial_energies());
+      });
+      record_row(last, writer);
+      sample_probes(true, true);
       write_outputs(true);
       if (record.checkpoint.due_at_end(sim.time()))
         save_checkpoint();
       summary.status = "finished";
-      summary.final_relative_balance_residual = relative_balance(last, sim.initial_energies());
       progress.finish(sim.step_index(), sim.time());
     }
   } catch (const Divergence& e) {
     const std::string kept = last_checkpoint.empty()
                                  ? "no checkpoint was written before"
                                  : "the last good checkpoint is " + last_checkpoint.string();
-    std::fprintf(stderr, "\ndeltasph: %s; %s\n", e.what(), kept.c_str());
+    if (writer)
+      std::fprintf(stderr, "\ndeltasph: %s; %s\n", e.what(), kept.c_str());
     summary.status = "diverged";
     summary.message = std::string(e.what()) + "; " + kept;
     status = 2;
   }
-  ledger_csv.flush();
-  forces_csv.flush();
+  summary.rank_imbalance = run->stage_time_imbalance();
+  summary.repartitions = run->repartitions();
+  outcome.status = status;
+  outcome.ledger = record.ledger;
+  if (!writer)
+    return outcome;
+  files->ledger_csv.flush();
+  files->forces_csv.flush();
   write_probes();
   PhaseClock plots_clock;
   draw_ledger_plots(c, record.ledger, out / "png");
@@ -340,11 +402,12 @@ RunOutcome run_case(const io::LoadedCase& loaded, const std::filesystem::path& o
   summary.wall_time_s = progress.elapsed_s();
   const long steps_here = sim.step_index() - std::max(0L, summary.restarted_from_step);
   summary.particle_stage_updates_per_s =
-      summary.wall_time_s > 0 ? 4.0 * sim.fluid_count() * steps_here / summary.wall_time_s : 0.0;
-  summary.max_relative_identity_residual = sim.max_relative_identity_residual();
-  summary.max_relative_eq17_residual = sim.max_relative_eq17_residual();
-  summary.shepard_fallbacks = sim.extension_counts().shepard;
-  summary.mirror_nodes_without_fluid = sim.extension_counts().empty;
+      summary.wall_time_s > 0 ? 4.0 * run->fluid_count() * steps_here / summary.wall_time_s : 0.0;
+  const Simulation& whole = run->whole(); // its counters: those of one process's run
+  summary.max_relative_identity_residual = whole.max_relative_identity_residual();
+  summary.max_relative_eq17_residual = whole.max_relative_eq17_residual();
+  summary.shepard_fallbacks = whole.extension_counts().shepard;
+  summary.mirror_nodes_without_fluid = whole.extension_counts().empty;
   summary.particles_inside_bodies = record.particles_inside_bodies;
   summary.max_penetration_dx = record.max_penetration_dx;
   summary.largest_grazing = record.largest_grazing;
@@ -358,8 +421,6 @@ RunOutcome run_case(const io::LoadedCase& loaded, const std::filesystem::path& o
   if (status == 0)
     std::fprintf(stderr, "deltasph: done; relative balance residual %.3g; results in %s\n",
                  summary.final_relative_balance_residual, out.string().c_str());
-  outcome.status = status;
-  outcome.ledger = record.ledger;
   return outcome;
 }
 

@@ -175,6 +175,16 @@ add_test(NAME "app: SIGINT exits 130 with a checkpoint that restarts to the unin
 add_test(NAME "app: a run at --threads 1 and --threads 2 writes the same files byte for byte"
          COMMAND bash ${here}/threads.sh ${app} ${cases}/cylinder.toml ${work}/threads)
 
+# Under mpirun, 2 and 3 ranks of one thread: the files of one process byte for byte (the
+# cylinder, the Taylor-Green box, the ellipse), a restart on 2 ranks from a 3-rank
+# checkpoint, bad input (exit 1) and a divergence (exit 2).
+if(TARGET deltasph_decomposition)
+  add_test(NAME "app: mpirun -np 2 and 3 write one process's files byte for byte"
+           COMMAND bash ${here}/ranks.sh ${app} ${cases} ${work}/ranks ${MPIEXEC_EXECUTABLE})
+  set_tests_properties("app: mpirun -np 2 and 3 write one process's files byte for byte"
+                       PROPERTIES PROCESSORS 2 TIMEOUT 900)
+endif()
+
 # A run driven to divergence (the body at 20 U crushes the fluid) exits 2 and keeps
 # its last good checkpoint, which a restart reads, diverging again the same way (exit 2).
 add_test(NAME "app: a diverging run exits 2 and keeps its last good checkpoint"

@@ -1,9 +1,11 @@
 // A run with a body and the tank's walls cut among the ranks against one process's:
-// the paper's cylinder at D/dx = 10 from rest, started where rank 0's box ends, its ghosts extended
-// by the rank that holds their mirror nodes, every ledger row (the solids' powers and forces with
-// it), every particle's state and every tracker's position bitwise the same.
+// the paper's cylinder at D/dx = 10 from rest, started where rank 0's box ends, the tiles
+// cut again as it moves, its ghosts extended by the rank that holds their mirror nodes, every
+// ledger row (the solids' powers and forces with it), every particle's state and every tracker's
+// position bitwise the same.
 #include "case_file.hpp"
 #include "decomposition/distributed_fluid.hpp"
+#include "decomposition/gathered_snapshot.hpp"
 #include "decomposition/mpi_session.hpp"
 #include "geometry/case_scene.hpp"
 #include "side_by_side.hpp"
@@ -28,13 +30,22 @@ TEST_CASE("A moving body in a walled tank cut among the ranks is bitwise one pro
     const double tile = NeighbourGrid::tile_side * c.h(); // cells of h at h/dx = 2
     c.bodies[0].shape.center[0] = probe.partition().box(0).hi[0] * tile - grid_pad(c) - 0.4;
   }
+  // Trackers dense around the body's start alone: the first cut (by the fluid) leaves
+  // their cost to the rank that holds them, the next ones even it out.
+  c.trackers.lo = Vec(0.5, 1.5);
+  c.trackers.hi = Vec(4.0, 3.5);
+  c.trackers.spacing = 0.025;
   const geometry::Scene scene = geometry::build_scene(c);
   const FluidParticles all = initial_particles(c, scene.fluid);
 
   Simulation one(c, all, geometry::make_solids(c, scene));
-  auto cut = std::make_shared<DistributedFluid>(c, all);
+  // The tiles cut again every 10 steps wherever that evens the ranks' costs out.
+  auto cut = std::make_shared<DistributedFluid>(c, all, Rebalancing{10, 1.0});
   Simulation mine(c, cut->own_particles(), geometry::make_solids(c, scene), cut);
   const test::SideBySide compared = test::step_side_by_side(one, mine, 60, 10); // to tU/D = 1.1
+  CHECK(cut->repartitions() > 0);
+  WARN("repartitioned " << cut->repartitions() << " times in 60 steps, cost imbalance "
+                        << cut->cost_imbalance());
   CHECK(compared.rows == 6);
   CHECK(compared.differing_rows == 0);
   CHECK(one.sampled_row().powers.force[0].pressure[0] > 0.0); // the body pushes the fluid
@@ -54,12 +65,35 @@ TEST_CASE("A moving body in a walled tank cut among the ranks is bitwise one pro
     for (std::size_t k = 0; k < one.tracker_count(); ++k)
       trackers_differ += one.state().tracker[a][k] != mine.state().tracker[a][k];
   CHECK(sum_over_ranks(trackers_differ) == 0);
-  // What reads one process's fluid is refused, not answered wrong.
+  // What reads one process's fluid is refused, not answered wrong; so is an evaluation
+  // outside a step once the particles have left their owners' tiles.
   CHECK_THROWS_AS(mine.output_fields(), std::logic_error);
-  CHECK_THROWS_AS(mine.snapshot(), std::logic_error);
+  CHECK_THROWS_AS(mine.current_row(), std::logic_error);
   const auto cut_states = test::particle_states(mine, true);
   if (world_rank() == 0)
     CHECK(cut_states == test::particle_states(one, false));
+  // The ranks' snapshots gathered in key order are one process's, bit for bit, and a
+  // rank's part of it restores a cut run that goes on as one process does.
+  const SimulationSnapshot whole =
+      gather_snapshot(mine.snapshot(), mine.tracker_count(), cut->own_keys());
+  if (world_rank() == 0) {
+    const SimulationSnapshot expected = one.snapshot();
+    CHECK(whole.state == expected.state);
+    CHECK(whole.mass == expected.mass);
+    CHECK(whole.stages_evaluated == expected.stages_evaluated);
+  }
+  std::vector<double> state = whole.state, mass = whole.mass; // rank 0's, to every rank
+  broadcast_from_first(state);
+  broadcast_from_first(mass);
+  SimulationSnapshot shared = whole;
+  shared.state = state;
+  shared.mass = mass;
+  auto again = std::make_shared<DistributedFluid>(c, snapshot_particles(shared));
+  Simulation resumed(c, again->own_particles(), geometry::make_solids(c, scene), again);
+  resumed.restore(own_part(shared, resumed.tracker_count(), again->own_ids()));
+  const test::SideBySide after = test::step_side_by_side(one, resumed, 10, 5);
+  CHECK(after.rows == 2);
+  CHECK(after.differing_rows == 0);
 }
 
 TEST_CASE("A divergence on one rank of a cut run stops every rank at one process's step") {

@@ -1,0 +1,111 @@
+// Snapshots between one process's order and the ranks' parts, over the row exchange.
+#include "gathered_snapshot.hpp"
+
+#include "decomposition/mpi_session.hpp"
+#include "decomposition/order_keys.hpp"
+#include "decomposition/row_exchange.hpp"
+
+#include <stdexcept>
+
+namespace dsph::decomposition {
+
+namespace {
+
+// A particle's row: its key, the state's particle blocks, its mass.
+constexpr std::size_t blocks = StateLayout::particle_blocks;
+constexpr std::size_t row_width = blocks + 2;
+
+std::size_t fluid_of(const SimulationSnapshot& s, std::size_t trackers) {
+  const std::size_t n = s.mass.size();
+  if (StateLayout(n, trackers).size() != s.state.size())
+    throw std::invalid_argument("a snapshot of " + std::to_string(n) + " particles and " +
+                                std::to_string(trackers) + " trackers holds " +
+                                std::to_string(s.state.size()) + " state values");
+  return n;
+}
+
+// `from` with n particles: value_of(b, k) the k-th one's value in block b, mass_of(k) its mass.
+template <class Value, class Mass>
+SimulationSnapshot with_particles(const SimulationSnapshot& from, std::size_t trackers,
+                                  std::size_t n, const Value& value_of, const Mass& mass_of) {
+  const std::size_t m = fluid_of(from, trackers);
+  SimulationSnapshot s = from;
+  s.state.assign(StateLayout(n, trackers).size(), 0.0);
+  s.mass.resize(n);
+  for (std::size_t b = 0; b < blocks; ++b)
+    for (std::size_t k = 0; k < n; ++k)
+      s.state[b * n + k] = value_of(b, k);
+  std::copy(from.state.begin() + static_cast<std::ptrdiff_t>(blocks * m), from.state.end(),
+            s.state.begin() + static_cast<std::ptrdiff_t>(blocks * n));
+  for (std::size_t k = 0; k < n; ++k)
+    s.mass[k] = mass_of(k);
+  return s;
+}
+
+} // namespace
+
+SimulationSnapshot gather_snapshot(const SimulationSnapshot& own, std::size_t trackers,
+                                   const std::vector<std::uint64_t>& keys) {
+  const std::size_t n = fluid_of(own, trackers);
+  if (keys.size() != n)
+    throw std::invalid_argument("gather_snapshot: " + std::to_string(keys.size()) + " keys for " +
+                                std::to_string(n) + " particles");
+  std::vector<std::vector<double>> outgoing(static_cast<std::size_t>(world_size()));
+  std::vector<double>& rows = outgoing[0];
+  rows.reserve(n * row_width);
+  for (std::size_t k = 0; k < n; ++k) {
+    rows.push_back(static_cast<double>(keys[k]));
+    for (std::size_t b = 0; b < blocks; ++b)
+      rows.push_back(own.state[b * n + k]);
+    rows.push_back(own.mass[k]);
+  }
+  const std::vector<double> received = exchange_rows(outgoing, row_width);
+  if (world_rank() != 0)
+    return own;
+  const std::size_t total = received.size() / row_width;
+  std::vector<std::uint64_t> all_keys(total);
+  for (std::size_t k = 0; k < total; ++k)
+    all_keys[k] = static_cast<std::uint64_t>(received[k * row_width]);
+  const std::vector<std::int32_t> order = key_order(all_keys);
+  auto row = [&](std::size_t k) {
+    return received.data() + static_cast<std::size_t>(order[k]) * row_width;
+  };
+  return with_particles(
+      own, trackers, total, [&](std::size_t b, std::size_t k) { return row(k)[1 + b]; },
+      [&](std::size_t k) { return row(k)[1 + blocks]; });
+}
+
+SimulationSnapshot own_part(const SimulationSnapshot& whole, std::size_t trackers,
+                            const std::vector<long>& ids) {
+  const std::size_t m = fluid_of(whole, trackers);
+  for (const long id : ids)
+    if (id < 0 || static_cast<std::size_t>(id) >= m)
+      throw std::invalid_argument("own_part: particle " + std::to_string(id) + " of " +
+                                  std::to_string(m));
+  return with_particles(
+      whole, trackers, ids.size(),
+      [&](std::size_t b, std::size_t k) { return whole.state[b * m + ids[k]]; },
+      [&](std::size_t k) { return whole.mass[ids[k]]; });
+}
+
+std::size_t snapshot_trackers(const SimulationSnapshot& s) {
+  const std::size_t particles = blocks * s.mass.size() + integral_count;
+  if (s.state.size() < particles || (s.state.size() - particles) % dim != 0)
+    throw std::invalid_argument("a snapshot of " + std::to_string(s.mass.size()) +
+                                " particles holds " + std::to_string(s.state.size()) +
+                                " state values");
+  return (s.state.size() - particles) / dim;
+}
+
+FluidParticles snapshot_particles(const SimulationSnapshot& s) {
+  const std::size_t trackers = snapshot_trackers(s);
+  const std::size_t n = fluid_of(s, trackers);
+  const StateLayout layout(n, trackers);
+  const StateView<const double> y(layout, s.state.data());
+  FluidParticles p;
+  for (std::size_t i = 0; i < n; ++i)
+    p.push_back(Vec(y.r[0][i], y.r[1][i]), Vec(y.u[0][i], y.u[1][i]), y.rho[i], s.mass[i]);
+  return p;
+}
+
+} // namespace dsph::decomposition

@@ -1,0 +1,90 @@
+// The simulation of a run as this process holds it. One process: the Simulation itself.
+// Under mpirun with more than one rank: this rank's part of a run cut among the ranks
+// (decomposition/), which steps, and on rank 0 one process's copy of it, restored from the
+// ranks' gathered state whenever an output reads the fluid (frames, probes, body
+// surfaces, checkpoints, the last row), so that every file is the one process's. Rank 0
+// writes every file and prints; the others step beside it.
+#pragma once
+
+#include "case.hpp"
+#include "initial_conditions.hpp"
+#include "simulation.hpp"
+#include "solid.hpp"
+
+#include <memory>
+#include <vector>
+
+namespace dsph::decomposition {
+class DistributedFluid;
+}
+
+namespace dsph::app {
+
+// MPI for the life of the process when it was started by mpirun (OpenMPI sets
+// OMPI_COMM_WORLD_SIZE); nothing otherwise, and in a build without MPI.
+class Ranks {
+public:
+  Ranks(int& argc, char**& argv);
+  ~Ranks();
+  Ranks(const Ranks&) = delete;
+  Ranks& operator=(const Ranks&) = delete;
+};
+// The job's ranks (1 without mpirun) and whether this process is the first, the one
+// that writes and prints.
+int rank_count();
+bool first_rank();
+// Ends every rank of the job with this status (an error that only some ranks met: the
+// others would wait for them in the next exchange). In one process, std::exit.
+[[noreturn]] void abort_ranks(int status);
+
+class RunSimulation {
+public:
+  // all: the case's fluid particles in one process's order; restart: a one-process
+  // snapshot to continue from (any rank count may have written it). Throws
+  // std::invalid_argument, on every rank, for a snapshot of another particle count.
+  RunSimulation(const Case& c, const FluidParticles& all, const std::vector<Solid>& solids,
+                const SimulationSnapshot* restart);
+  ~RunSimulation();
+
+  // What steps: the run, or this rank's part of it.
+  Simulation& stepper() { return *stepper_; }
+  const Simulation& stepper() const { return *stepper_; }
+  bool cut() const { return cut_ != nullptr; }
+  // Calls f with one process's simulation at the current state, on the first rank only;
+  // what it evaluates counts in the run's counters (extension fallbacks, residuals,
+  // stages) as it does in one process. Collective when cut.
+  template <class F> void with_whole(F&& f) {
+    gather();
+    if (whole_)
+      f(*whole_);
+    settle();
+  }
+  // The whole run's simulation as the last with_whole left it, on the first rank (the
+  // counters the summary reports); the stepper itself in one process.
+  const Simulation& whole() const { return *whole_; }
+  std::size_t fluid_count() const { return fluid_count_; } // of every rank
+  // Fluid inside the bodies, over every rank (on the first; the rank's own elsewhere).
+  // Collective when cut.
+  Simulation::Penetration particles_inside_bodies(double grazing_depth) const;
+  // The largest of the ranks' signals (0: none), the same on every rank: every rank
+  // stops at the same step. Collective when cut.
+  int agreed_signal(int mine) const;
+  // Max over mean of the ranks' stage evaluation times so far, less their exchanges (1
+  // in one process).
+  // Collective when cut.
+  double stage_time_imbalance() const;
+  // How many times the tiles were cut again to follow the load (0 in one process).
+  long repartitions() const;
+
+private:
+  std::shared_ptr<decomposition::DistributedFluid> cut_;
+  std::unique_ptr<Simulation> stepper_;
+  std::unique_ptr<Simulation> copy_; // the first rank's one-process copy of a cut run
+  Simulation* whole_ = nullptr;      // copy_, or the stepper in one process; null elsewhere
+  std::size_t fluid_count_ = 0;
+
+  void gather();
+  void settle();
+};
+
+} // namespace dsph::app

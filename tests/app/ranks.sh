@@ -1,0 +1,110 @@
+#!/usr/bin/env bash
+# `mpirun -np R deltasph run`: a run cut among 2 and 3 ranks (one thread a rank) writes
+# the files of one process byte for byte: ledger.csv, forces.csv, probes.csv, every .vtu
+# frame and .pvd series, every PNG picture, surface/*.csv, ledger.h5, probes.h5 and the
+# checkpoints (as h5dump prints them: the files' own headers differ) and summary.json's
+# figures. Cases: the paper's cylinder in its walled tank (ghosts of the body and the
+# walls, probes, trackers) at D/dx = 10 to tU/D = 1, the Taylor-Green box periodic in x
+# and y, and the ellipse (a body with curvature from 2 to 0.5 of the cylinder's). A
+# checkpoint written on 3 ranks restarts on 2 to the same files; a bad key exits 1 with
+# one message; a divergence exits 2 on every rank with one process's step and checkpoint.
+# Usage: ranks.sh DELTASPH CASES_DIR WORK_DIR MPIEXEC
+# shellcheck source=common.sh
+source "$(dirname "$0")/common.sh" "$@"
+# shellcheck source=run_files.sh
+source "$(dirname "$0")/run_files.sh"
+cases=$case
+mpiexec=$4
+export OMP_NUM_THREADS=1
+ranks() { # R ARGS...: deltasph on R ranks
+  local r=$1
+  shift
+  "$mpiexec" --oversubscribe --allow-run-as-root -np "$r" "$app" "$@"
+}
+
+# Every file of run A in run B, the same; skip: a regular expression of paths left out.
+same_files() {
+  local a=$1 b=$2 skip=${3:-^$} f n=0
+  while IFS= read -r f; do
+    [[ $f =~ $skip ]] && continue
+    test -f "$b/$f" || fail "$b/$f is missing"
+    case $f in
+    summary.json)
+      summary_figures "$a/$f" >"$work/a.summary" || fail "$(cat "$work/a.summary")"
+      summary_figures "$b/$f" >"$work/b.summary" || fail "$(cat "$work/b.summary")"
+      diff "$work/a.summary" "$work/b.summary" || fail "summary.json's figures differ: $a, $b"
+      ;;
+    *.h5) # the dump less its first line, which names the file
+      h5dump "$a/$f" | tail -n +2 >"$work/a.dump" || fail "h5dump $a/$f"
+      h5dump "$b/$f" | tail -n +2 >"$work/b.dump" || fail "h5dump $b/$f"
+      cmp -s "$work/a.dump" "$work/b.dump" || fail "$f differs between $a and $b"
+      ;;
+    *) cmp "$a/$f" "$b/$f" || fail "$f differs between $a and $b" ;;
+    esac
+    n=$((n + 1))
+  done < <(cd "$a" && find . -type f -printf '%P\n' | sort)
+  echo "$n files of $a the same in $b"
+  test "$n" -ge "${4:-1}" || fail "only $n files compared"
+}
+
+# The cylinder: frames every 0.25, pictures every 0.5, checkpoints every 0.5 (steps 28, 55).
+cylinder=("$cases/cylinder.toml" --set resolution.D_over_dx=10 --set time.end=1.0
+  --set time.vtu_every=0.25 --set time.png_every=0.5 --set time.checkpoint_every=0.5
+  --set 'render.size=[400,100]' --threads 1)
+"$app" run "${cylinder[@]}" --out "$work/cyl_1" 2>"$work/cyl_1.log" ||
+  fail "one process: $(tail -n 3 "$work/cyl_1.log")"
+for r in 2 3; do
+  ranks "$r" run "${cylinder[@]}" --out "$work/cyl_$r" >"$work/cyl_$r.log" 2>&1 ||
+    fail "$r ranks: $(tail -n 5 "$work/cyl_$r.log")"
+  test "$(grep -c 'fluid and .* ghost particles' "$work/cyl_$r.log")" -eq 1 ||
+    fail "the $r ranks did not print once: $(head -n 5 "$work/cyl_$r.log")"
+  grep -q "\"ranks\": $r," "$work/cyl_$r/summary.json" || fail "summary.json does not say $r ranks"
+  same_files "$work/cyl_1" "$work/cyl_$r" '^$' 40
+done
+grep -o '"rank_imbalance": [0-9.e+-]*' "$work/cyl_3/summary.json"
+
+# Restarted on 2 ranks from the 3 ranks' first checkpoint: the files of the whole run
+# (the resolved case names the checkpoint, and so do the checkpoints written after it).
+cp -r "$work/cyl_3" "$work/cyl_re"
+ranks 2 run --restart "$work/cyl_re/checkpoints/checkpoint_000028.h5" >"$work/cyl_re.log" 2>&1 ||
+  fail "restart on 2 ranks: $(tail -n 5 "$work/cyl_re.log")"
+grep -q "restarting from" "$work/cyl_re.log" || fail "no restart message"
+same_files "$work/cyl_1" "$work/cyl_re" '^(case\.toml|checkpoints/checkpoint_000055\.h5)$' 40
+
+# The Taylor-Green box, periodic in x and y (h/dx = 3), on 3 ranks.
+tg=("$cases/taylor_green.toml" --set resolution.dx=0.025 --set time.end=0.2
+  --set time.vtu_every=0.1 --set render.enabled=false --threads 1)
+"$app" run "${tg[@]}" --out "$work/tg_1" 2>"$work/tg_1.log" || fail "one process: $(tail -n 3 "$work/tg_1.log")"
+ranks 3 run "${tg[@]}" --out "$work/tg_3" >"$work/tg_3.log" 2>&1 || fail "3 ranks: $(tail -n 5 "$work/tg_3.log")"
+same_files "$work/tg_1" "$work/tg_3" '^$' 5
+
+# The ellipse on 2 ranks.
+ellipse=("$cases/ellipse.toml" --set resolution.D_over_dx=8 --set time.end=0.5
+  --set time.vtu_every=0.25 --set time.png_every=0 --set time.checkpoint_every=0
+  --set render.enabled=false --threads 1)
+"$app" run "${ellipse[@]}" --out "$work/ell_1" 2>"$work/ell_1.log" || fail "one process: $(tail -n 3 "$work/ell_1.log")"
+ranks 2 run "${ellipse[@]}" --out "$work/ell_2" >"$work/ell_2.log" 2>&1 || fail "2 ranks: $(tail -n 5 "$work/ell_2.log")"
+same_files "$work/ell_1" "$work/ell_2" '^$' 10
+
+# Bad input: exit 1, the message once.
+status=0
+ranks 2 run "$cases/cylinder.toml" --set fluid.nuu=1 --out "$work/bad" >"$work/bad.log" 2>&1 || status=$?
+test $status -eq 1 || fail "a bad key on 2 ranks gave exit status $status, not 1"
+test "$(grep -c 'fluid.nuu: unknown key' "$work/bad.log")" -eq 1 || fail "not one message: $(cat "$work/bad.log")"
+
+# A divergence (the body at 20 U crushes the fluid): exit 2, the step and the last good
+# checkpoint of one process's run.
+diverge=("$cases/cylinder.toml" --set resolution.D_over_dx=8 --set 'body[0].motion.velocity=[20.0,0.0]'
+  --set time.end=1 --set time.checkpoint_every=0.05 --set render.enabled=false
+  --set time.vtu_every=0 --threads 1)
+status=0
+"$app" run "${diverge[@]}" --out "$work/div_1" 2>"$work/div_1.log" || status=$?
+test $status -eq 2 || fail "one process's divergence gave exit status $status"
+status=0
+ranks 2 run "${diverge[@]}" --out "$work/div_2" >"$work/div_2.log" 2>&1 || status=$?
+test $status -eq 2 || fail "a divergence on 2 ranks gave exit status $status, not 2: $(tail -n 5 "$work/div_2.log")"
+where() { grep -o 'diverged at t = [0-9.]* (step [0-9]*)\|checkpoint_[0-9]*\.h5' "$1" | tr '\n' ' '; }
+test "$(grep -c 'the run diverged' "$work/div_2.log")" -eq 1 || fail "not one message: $(cat "$work/div_2.log")"
+test "$(where "$work/div_1.log")" = "$(where "$work/div_2.log")" ||
+  fail "one process: $(where "$work/div_1.log"); 2 ranks: $(where "$work/div_2.log")"
+echo "divergence on 2 ranks: $(where "$work/div_2.log")"
