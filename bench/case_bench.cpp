@@ -6,10 +6,18 @@
 #include "parallel.hpp"
 #include "simulation.hpp"
 
+#if DELTASPH_MPI
+#include "decomposition/distributed_fluid.hpp"
+#include "decomposition/mpi_session.hpp"
+#include "decomposition/row_exchange.hpp"
+#endif
+
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <memory>
 #include <string>
 
 namespace dsph::bench {
@@ -27,6 +35,75 @@ double peak_resident_bytes() {
 
 } // namespace
 
+#if DELTASPH_MPI
+// Under mpirun: the same steps cut among the ranks, one JSON line from rank 0 with the
+// whole run's figures and each rank's.
+void bench_ranks(const Case& c, const geometry::Scene& scene, int threads, int steps) {
+  using namespace decomposition;
+  const FluidParticles all = initial_particles(c, scene.fluid);
+  auto cut = std::make_shared<DistributedFluid>(c, all);
+  Simulation sim(c, cut->own_particles(), geometry::make_solids(c, scene), cut);
+  sim.step(true);
+  sim.reset_phase_times();
+  const double exchanged = cut->exchange_s();
+  const auto start = std::chrono::steady_clock::now();
+  for (int k = 0; k < steps; ++k)
+    sim.step(sim.step_index() % c.time.ledger_every_steps == 0);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // Each rank's: its particles, stage time less exchanges, exchanges, halo bytes and
+  // messages of the last stage, its phases (exchanges in them).
+  std::vector<std::vector<double>> outgoing(static_cast<std::size_t>(world_size()));
+  const PhaseTimes& t = sim.phase_times();
+  outgoing[0] = {static_cast<double>(sim.fluid_count()),
+                 t.evaluate - (cut->exchange_s() - exchanged),
+                 cut->exchange_s() - exchanged,
+                 cut->halo_bytes(),
+                 2.0 * cut->halo_neighbours(),
+                 t.grid,
+                 t.ghosts,
+                 t.density_gradient,
+                 t.rhs,
+                 t.trackers,
+                 t.sort + t.update + t.checks};
+  constexpr std::size_t width = 11;
+  const std::vector<double> rows = exchange_rows(outgoing, width);
+  if (world_rank() != 0)
+    return;
+  const double stages = 4.0 * steps;
+  double busy_total = 0, busy_max = 0, halo = 0, messages = 0;
+  std::string per_rank;
+  for (std::size_t k = 0; k < rows.size(); k += width) {
+    busy_total += rows[k + 1];
+    busy_max = std::max(busy_max, rows[k + 1]);
+    halo += rows[k + 3];
+    messages += rows[k + 4];
+    char one[400];
+    auto share = [&](std::size_t at) { return rows[k + at] / seconds; };
+    std::snprintf(one, sizeof one,
+                  "%s{\"particles\": %.0f, \"particle_stage_updates_per_s\": %.4g, "
+                  "\"exchange_share\": %.3f, \"phase_share\": {\"grid\": %.3f, \"ghosts\": "
+                  "%.3f, \"density_gradient\": %.3f, \"rhs_with_ledger_sums\": %.3f, "
+                  "\"trackers\": %.3f, \"sort_update_checks\": %.3f}}",
+                  per_rank.empty() ? "" : ", ", rows[k], rows[k] * stages / seconds, share(2),
+                  share(5), share(6), share(7), share(8), share(9), share(10));
+    per_rank += one;
+  }
+  const double ranks = static_cast<double>(world_size());
+  std::printf("{\"case\": \"%s\", \"D_over_dx\": %.4g, \"particles\": %zu, \"ghosts\": %zu, "
+              "\"trackers\": %zu, \"ranks\": %d, \"threads\": %d, \"steps\": %d, "
+              "\"seconds_per_step\": %.4g, \"particle_stage_updates_per_s\": %.4g, "
+              "\"halo_bytes_per_stage\": %.4g, \"halo_messages_per_stage\": %.0f, "
+              "\"imbalance\": %.3f, \"repartitions\": %ld, \"per_rank\": [%s]}\n",
+              c.name.c_str(), c.reference.L / c.resolution.dx, all.size(), sim.ghosts().size(),
+              sim.tracker_count(), world_size(), threads, steps, seconds / steps,
+              static_cast<double>(all.size()) * stages / seconds, halo, messages,
+              busy_total > 0 ? busy_max * ranks / busy_total : 1.0, cut->repartitions(),
+              per_rank.c_str());
+  std::fflush(stdout);
+}
+#endif
+
 void bench_case(const std::string& case_path, long particles, int threads, int steps) {
   set_thread_count(threads);
   const io::LoadedCase probe = io::load_case(case_path);
@@ -37,6 +114,10 @@ void bench_case(const std::string& case_path, long particles, int threads, int s
       io::load_case(case_path, {"resolution.D_over_dx=" + std::to_string(p.reference.L / dx)});
   const Case& c = loaded.data;
   const geometry::Scene scene = geometry::build_scene(c);
+#if DELTASPH_MPI
+  if (decomposition::mpi_started() && decomposition::world_size() > 1)
+    return bench_ranks(c, scene, threads, steps);
+#endif
   Simulation sim(c, initial_particles(c, scene.fluid), geometry::make_solids(c, scene));
   sim.step(true); // warm up: first-touch allocation
   sim.reset_phase_times();

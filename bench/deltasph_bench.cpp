@@ -2,6 +2,9 @@
 // with --case the whole step of a case, and prints one JSON line per thread count. It
 // asserts nothing.
 #include "case_bench.hpp"
+#if DELTASPH_MPI
+#include "decomposition/mpi_session.hpp"
+#endif
 #include "initial_conditions.hpp"
 #include "parallel.hpp"
 #include "simulation.hpp"
@@ -11,6 +14,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,7 +28,9 @@ void usage() {
              "  the ledger powers) on a perturbed periodic lattice of about N particles;\n"
              "  with --case, R whole steps of the case (fluid, ghost extension, trackers,\n"
              "  ledger) at the resolution that gives about N fluid particles, with the\n"
-             "  share of each phase; without --threads it runs with 1 and with 2 threads.\n",
+             "  share of each phase; without --threads it runs with 1 and with 2 threads.\n"
+             "  Under mpirun, --case steps are cut among the ranks: the whole run's and\n"
+             "  each rank's updates/s, halo bytes and messages a stage and the imbalance.\n",
              stderr);
 }
 
@@ -60,6 +66,12 @@ void bench_lattice(long particles, int threads, int repeat) {
 } // namespace
 
 int main(int argc, char** argv) {
+#if DELTASPH_MPI
+  // Under mpirun (OpenMPI sets OMPI_COMM_WORLD_SIZE), --case steps are cut among the ranks.
+  std::optional<dsph::decomposition::MpiSession> mpi;
+  if (std::getenv("OMPI_COMM_WORLD_SIZE"))
+    mpi.emplace(argc, argv);
+#endif
   long particles = 100000;
   int threads = 0;
   int repeat = 0;

@@ -49,9 +49,10 @@ DistributedFluid::DistributedFluid(const Case& c, const FluidParticles& all,
                                    Rebalancing rebalancing)
     : domain_(c.domain), layout_(c.domain, 2.0 * c.h(), grid_pad(c)),
       partition_(layout_.tiles_per_axis(), tile_costs(layout_, c.domain, all), world_size()),
-      plan_(layout_, partition_, NeighbourGrid::block_radius + 1),
-      tiles_(partition_.tiles_of(world_rank())), rebalancing_(rebalancing) {
+      plan_(layout_, partition_, NeighbourGrid::block_radius + 1), rebalancing_(rebalancing),
+      shifting_(c.scheme.shifting != Shifting::none) {
   cost_imbalance_ = partition_.imbalance(tile_costs(layout_, c.domain, all));
+  take_tiles();
   const SchemeParameters scheme = make_scheme(c);
   StateLayout whole(all.size());
   std::vector<double> y(whole.size(), 0.0);
@@ -99,9 +100,17 @@ void DistributedFluid::rebalance(const StateLayout& layout, const std::vector<do
     return;
   partition_ = std::move(cut);
   plan_ = HaloPlan(layout_, partition_, NeighbourGrid::block_radius + 1);
-  tiles_ = partition_.tiles_of(world_rank());
+  take_tiles();
   cost_imbalance_ = better;
   ++repartitions_;
+}
+
+void DistributedFluid::take_tiles() {
+  const int rank = world_rank();
+  tiles_ = partition_.tiles_of(rank);
+  own_cells_.assign(static_cast<std::size_t>(layout_.cell_count()), 0);
+  for (std::size_t cell = 0; cell < own_cells_.size(); ++cell)
+    own_cells_[cell] = plan_.owner(static_cast<int>(cell)) == rank;
 }
 
 void DistributedFluid::migrate(StateLayout& layout, std::vector<double>& y,
@@ -110,44 +119,71 @@ void DistributedFluid::migrate(StateLayout& layout, std::vector<double>& y,
   if (rebalancing_.every > 0 && migrations_ > 0 && migrations_ % rebalancing_.every == 0)
     rebalance(layout, y);
   ++migrations_;
+  const int rank = world_rank();
   const std::size_t n = layout.fluid();
   const StateView<const double> v(layout, y.data());
+  // The particles that stay keep their places (in key order: sorted by cell at the last
+  // step); those that leave go as rows.
+  std::vector<std::int32_t> staying;
+  staying.reserve(n);
   std::vector<std::vector<double>> leaving(static_cast<std::size_t>(world_size()));
   for (std::size_t i = 0; i < n; ++i) {
     const int to = plan_.owner_of(wrapped(domain_, v, i));
-    migrated_ += to != world_rank();
-    std::vector<double>& rows = leaving[static_cast<std::size_t>(to)];
-    rows.insert(rows.end(), {static_cast<double>(id_[i]), static_cast<double>(key_[i]), v.r[0][i],
-                             v.r[1][i], v.u[0][i], v.u[1][i], v.rho[i], mass[i]});
+    if (to == rank) {
+      staying.push_back(static_cast<std::int32_t>(i));
+      continue;
+    }
+    ++migrated_;
+    leaving[static_cast<std::size_t>(to)].insert(
+        leaving[static_cast<std::size_t>(to)].end(),
+        {static_cast<double>(id_[i]), static_cast<double>(key_[i]), v.r[0][i], v.r[1][i], v.u[0][i],
+         v.u[1][i], v.rho[i], mass[i]});
   }
   const std::vector<double> rows = exchange_rows(leaving, row_width);
-  const std::size_t m = rows.size() / row_width;
+  const std::size_t s = staying.size(), m = s + rows.size() / row_width;
   std::vector<std::uint64_t> keys(m);
-  for (std::size_t k = 0; k < m; ++k)
-    keys[k] = static_cast<std::uint64_t>(rows[k * row_width + 1]);
-  const std::vector<std::int32_t> order = key_order(keys);
+  for (std::size_t k = 0; k < s; ++k)
+    keys[k] = key_[staying[k]];
+  for (std::size_t k = s; k < m; ++k)
+    keys[k] = static_cast<std::uint64_t>(rows[(k - s) * row_width + 1]);
+  const std::vector<std::int32_t> order = key_order(keys, s);
   const StateLayout arrived(m, layout.trackers());
   std::vector<double> next(arrived.size(), 0.0);
   const StateView<double> w(arrived, next.data());
   // What follows the particle blocks (the ledger integrals) is the same on every rank.
   std::copy(y.begin() + static_cast<std::ptrdiff_t>(StateLayout::particle_blocks * n), y.end(),
             next.begin() + static_cast<std::ptrdiff_t>(StateLayout::particle_blocks * m));
-  mass.assign(m, 0.0);
-  id_.assign(m, 0);
-  key_.assign(m, 0);
+  std::vector<double> next_mass(m);
+  std::vector<long> ids(m);
+  std::vector<std::uint64_t> next_keys(m);
   for (std::size_t k = 0; k < m; ++k) {
-    const double* row = rows.data() + static_cast<std::size_t>(order[k]) * row_width;
-    id_[k] = static_cast<long>(row[0]);
-    key_[k] = static_cast<std::uint64_t>(row[1]);
+    const std::size_t from = static_cast<std::size_t>(order[k]);
+    next_keys[k] = keys[from];
+    if (from < s) {
+      const std::size_t i = static_cast<std::size_t>(staying[from]);
+      ids[k] = id_[i];
+      for (int a = 0; a < dim; ++a) {
+        w.r[a][k] = v.r[a][i];
+        w.u[a][k] = v.u[a][i];
+      }
+      w.rho[k] = v.rho[i];
+      next_mass[k] = mass[i];
+      continue;
+    }
+    const double* row = rows.data() + (from - s) * row_width;
+    ids[k] = static_cast<long>(row[0]);
     for (int a = 0; a < dim; ++a) {
       w.r[a][k] = row[2 + a];
       w.u[a][k] = row[4 + a];
     }
     w.rho[k] = row[6];
-    mass[k] = row[7];
+    next_mass[k] = row[7];
   }
   layout = arrived;
   y.swap(next);
+  mass.swap(next_mass);
+  id_.swap(ids);
+  key_.swap(next_keys);
 }
 
 void DistributedFluid::sorted(const NeighbourGrid& grid) {
@@ -194,10 +230,15 @@ LocalFluid& DistributedFluid::gather(const StateView<const double>& y, const dou
   std::vector<std::uint64_t> keys(key_);
   for (std::size_t k = 0; k < h; ++k)
     keys.push_back(static_cast<std::uint64_t>(halo[k * row_width + 1]));
-  const std::vector<std::int32_t> order = key_order(keys);
+  const std::vector<std::int32_t> order = key_order(keys, n); // the own first, in key order
   local_.layout = StateLayout(total);
-  local_.state.assign(local_.layout.size(), 0.0);
-  local_.derivative.assign(local_.layout.size(), 0.0);
+  // Every particle value is written below, and the passes write the own particles'
+  // derivatives: neither is cleared first (at 10^6 particles that is most of a gather).
+  local_.state.resize(local_.layout.size());
+  local_.derivative.resize(local_.layout.size());
+  std::fill(local_.state.begin() +
+                static_cast<std::ptrdiff_t>(local_.layout.integral(Integral::Q_V)),
+            local_.state.end(), 0.0);
   local_.mass.resize(total);
   local_.home_tile.resize(total);
   local_.own.resize(n);
@@ -315,6 +356,18 @@ void DistributedFluid::share_tracker_velocities(const PerAxis<const double*>& x,
     velocity[0][t] = received[k + 1];
     velocity[1][t] = received[k + 2];
   }
+}
+
+int DistributedFluid::halo_neighbours() const {
+  int ranks = 0;
+  for (const auto& rows : sent_)
+    ranks += rows.empty() ? 0 : 1;
+  return ranks;
+}
+
+double DistributedFluid::halo_bytes() const {
+  const bool shift = !local_.state.empty() && shifting_;
+  return static_cast<double>(halo_sent_) * (row_width + (shift ? 2 : 1) * dim) * sizeof(double);
 }
 
 std::vector<double> DistributedFluid::sum(const std::vector<double>& partials, std::size_t slots) {

@@ -42,6 +42,11 @@ public:
   // the last stage.
   long migrated() const { return migrated_; }
   long halo_sent() const { return halo_sent_; }
+  // The ranks it sent halo rows to at the last stage (each stage sends them the halo,
+  // then the halo's density gradient).
+  int halo_neighbours() const;
+  // Bytes of halo a stage it sent at the last: the rows, then their density gradients.
+  double halo_bytes() const;
   // Times the tiles were cut again, and the largest rank's cost over the mean at the
   // last look (at the start: the first cut's, of the fluid alone).
   long repartitions() const { return repartitions_; }
@@ -63,17 +68,21 @@ public:
                                 const PerAxis<double*>& velocity) override;
   std::vector<double> sum(const std::vector<double>& partials, std::size_t slots) override;
   const std::vector<int>& tiles() const override { return tiles_; }
+  const std::vector<char>& own_cells() const override { return own_cells_; }
   std::string first_divergence(const std::string& mine) override { return first_message(mine); }
 
 private:
   // At a migration: the tiles cut again if `rebalancing_` says so (collective).
   void rebalance(const StateLayout& layout, const std::vector<double>& y);
+  // tiles_ and own_cells_ of the partition.
+  void take_tiles();
 
   Domain domain_;
   NeighbourGrid layout_; // the simulation's grid layout: cells, tiles
   TilePartition partition_;
   HaloPlan plan_;
   std::vector<int> tiles_;
+  std::vector<char> own_cells_;
   Energies initial_;
   FluidParticles own_start_;
   std::vector<long> id_;           // of each own particle
@@ -84,6 +93,7 @@ private:
   std::vector<char> extend_;                    // the ghosts this rank extends
   long migrated_ = 0, halo_sent_ = 0;
   Rebalancing rebalancing_;
+  bool shifting_; // the density gradient goes with the shift velocity
   long migrations_ = 0, repartitions_ = 0;
   double cost_imbalance_ = 1.0;
   std::vector<double> ghost_cost_; // of each tile, from the mirror nodes of the last stage

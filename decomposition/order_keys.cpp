@@ -23,11 +23,18 @@ std::vector<std::uint64_t> order_keys(const NeighbourGrid& grid) {
   return keys;
 }
 
-std::vector<std::int32_t> key_order(const std::vector<std::uint64_t>& keys) {
+std::vector<std::int32_t> key_order(const std::vector<std::uint64_t>& keys, std::size_t ascending) {
+  auto by_key = [&](std::int32_t a, std::int32_t b) { return keys[a] < keys[b]; };
   std::vector<std::int32_t> order(keys.size());
   std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(),
-            [&](std::int32_t a, std::int32_t b) { return keys[a] < keys[b]; });
+  const auto split = order.begin() + static_cast<std::ptrdiff_t>(ascending);
+  if (ascending > keys.size() ||
+      !std::is_sorted(keys.begin(), keys.begin() + static_cast<std::ptrdiff_t>(ascending))) {
+    std::sort(order.begin(), order.end(), by_key);
+    return order;
+  }
+  std::sort(split, order.end(), by_key);
+  std::inplace_merge(order.begin(), split, order.end(), by_key);
   return order;
 }
 

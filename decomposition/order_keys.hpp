@@ -20,7 +20,10 @@ constexpr int key_cell_shift = 16;
 // cells). Throws std::length_error for a cell of more than 2^16 points.
 std::vector<std::uint64_t> order_keys(const NeighbourGrid& grid);
 
-// The permutation that puts the keys in ascending order (keys are distinct).
-std::vector<std::int32_t> key_order(const std::vector<std::uint64_t>& keys);
+// The permutation that puts the keys in ascending order (keys are distinct). When the
+// first `ascending` keys are in order already (a rank's own particles, sorted by cell,
+// before its halo or its arrivals), only the others are sorted, and merged in.
+std::vector<std::int32_t> key_order(const std::vector<std::uint64_t>& keys,
+                                    std::size_t ascending = 0);
 
 } // namespace dsph::decomposition

@@ -153,7 +153,8 @@ void Simulation::evaluate(double t, const std::vector<double>& y_flat,
     tracker_interpolation_.velocity(
         scheme_.kernel, grid_, {fields_.position[0].data(), fields_.position[1].data()},
         {y.u[0], y.u[1]}, fields_.volume.data(), {own.tracker[0], own.tracker[1]},
-        layout_.trackers(), {own_dydt.tracker[0], own_dydt.tracker[1]});
+        layout_.trackers(), {own_dydt.tracker[0], own_dydt.tracker[1]},
+        exchange_ ? &exchange_->own_cells() : nullptr);
     if (exchange_)
       exchange_->share_tracker_velocities({own.tracker[0], own.tracker[1]}, layout_.trackers(),
                                           {own_dydt.tracker[0], own_dydt.tracker[1]});

@@ -50,6 +50,9 @@ public:
   virtual ExtensionCounts share_ghosts(GhostParticles& ghosts, const ExtensionCounts& mine) = 0;
   // After the density gradient over the points: the halo's, from their owners.
   virtual void share_density_gradient(FluidFields& fields) = 0;
+  // One flag a cell of the simulation's grid: this rank owns it (it reads the velocities
+  // of the trackers in it).
+  virtual const std::vector<char>& own_cells() const = 0;
   // The velocities of the trackers (every rank carries all of them, at x): each from
   // the rank that owns the cell it is in, which read it from its fluid.
   virtual void share_tracker_velocities(const PerAxis<const double*>& x, std::size_t count,

@@ -42,7 +42,8 @@ void TrackerInterpolation::velocity(const WendlandC2& kernel, const NeighbourGri
                                     const PerAxis<const double*>& r,
                                     const PerAxis<const double*>& u, const double* volume,
                                     const PerAxis<const double*>& x, std::size_t count,
-                                    const PerAxis<double*>& velocity) {
+                                    const PerAxis<double*>& velocity,
+                                    const std::vector<char>* cells) {
   const Domain& domain = fluid_grid.domain();
   for (int a = 0; a < dim; ++a) {
     wrapped_[a].resize(count);
@@ -54,7 +55,7 @@ void TrackerInterpolation::velocity(const WendlandC2& kernel, const NeighbourGri
   const double support2 = fluid_grid.support() * fluid_grid.support();
   parallel_for(static_cast<std::ptrdiff_t>(grid_.cell_count()), [&](std::ptrdiff_t c) {
     const auto [first, last] = grid_.cell_range(static_cast<int>(c));
-    if (first == last)
+    if (first == last || (cells && !(*cells)[static_cast<std::size_t>(c)]))
       return;
     thread_local CellBlock block;
     thread_local NeighbourList list;

@@ -36,11 +36,13 @@ public:
   TrackerInterpolation(const Domain& domain, double support, double pad)
       : grid_(domain, support, pad) {}
 
-  // Tracker positions x may be unwrapped; they are wrapped here.
+  // Tracker positions x may be unwrapped; they are wrapped here. With `cells` (one flag
+  // a cell of the fluid grid's layout: a rank's own), only the trackers in flagged cells;
+  // the others' velocities are left as they are.
   void velocity(const WendlandC2& kernel, const NeighbourGrid& fluid_grid,
                 const PerAxis<const double*>& r, const PerAxis<const double*>& u,
                 const double* volume, const PerAxis<const double*>& x, std::size_t count,
-                const PerAxis<double*>& velocity);
+                const PerAxis<double*>& velocity, const std::vector<char>* cells = nullptr);
   std::size_t memory_bytes() const;
 
 private:
