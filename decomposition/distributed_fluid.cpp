@@ -312,49 +312,57 @@ ExtensionCounts DistributedFluid::share_ghosts(GhostParticles& ghosts,
                          sum_over_ranks(static_cast<long>(mine.empty))};
 }
 
-void DistributedFluid::share_density_gradient(FluidFields& fields) {
+void DistributedFluid::share_halo(const std::vector<double*>& fields) {
   const ScopeTimer timer(exchange_s_);
-  const bool shift = !fields.shift_velocity[0].empty();
-  const std::size_t width = shift ? 2 * dim : dim;
+  const std::size_t width = fields.size();
   std::vector<std::vector<double>> outgoing(sent_.size());
   for (std::size_t r = 0; r < sent_.size(); ++r)
-    for (std::int32_t i : sent_[r]) {
-      const std::int32_t k = local_.own[i];
-      for (int a = 0; a < dim; ++a)
-        outgoing[r].push_back(fields.density_gradient[a][k]);
-      if (shift)
-        for (int a = 0; a < dim; ++a)
-          outgoing[r].push_back(fields.shift_velocity[a][k]);
-    }
+    for (std::int32_t i : sent_[r])
+      for (double* f : fields)
+        outgoing[r].push_back(f[local_.own[i]]);
   // The same rows to the same ranks as the halo: they come back in its order.
   const std::vector<double> received = exchange_rows(outgoing, width);
-  for (std::size_t h = 0; h < halo_place_.size(); ++h) {
-    const double* row = received.data() + h * width;
-    for (int a = 0; a < dim; ++a) {
-      fields.density_gradient[a][halo_place_[h]] = row[a];
-      if (shift)
-        fields.shift_velocity[a][halo_place_[h]] = row[dim + a];
-    }
-  }
+  for (std::size_t h = 0; h < halo_place_.size(); ++h)
+    for (std::size_t f = 0; f < width; ++f)
+      fields[f][halo_place_[h]] = received[h * width + f];
 }
 
 void DistributedFluid::share_tracker_velocities(const PerAxis<const double*>& x, std::size_t count,
                                                 const PerAxis<double*>& velocity) {
+  std::vector<Vec> points(count);
+  std::vector<double> values(dim * count);
+  for (std::size_t k = 0; k < count; ++k) {
+    points[k] = Vec(x[0][k], x[1][k]);
+    for (int a = 0; a < dim; ++a)
+      values[dim * k + a] = velocity[a][k];
+  }
+  share_point_values(points, dim, values);
+  for (std::size_t k = 0; k < count; ++k)
+    for (int a = 0; a < dim; ++a)
+      velocity[a][k] = values[dim * k + a];
+}
+
+void DistributedFluid::share_point_values(const std::vector<Vec>& points, std::size_t width,
+                                          std::vector<double>& values) {
   const ScopeTimer timer(exchange_s_);
   const int rank = world_rank();
-  std::vector<double> rows; // index, u, v of each tracker in this rank's cells
-  for (std::size_t k = 0; k < count; ++k)
-    if (plan_.owner_of(Vec(domain_.wrap(0, x[0][k]), domain_.wrap(1, x[1][k]))) == rank)
-      rows.insert(rows.end(), {static_cast<double>(k), velocity[0][k], velocity[1][k]});
+  std::vector<double> rows; // index, then the values, of each point in this rank's cells
+  for (std::size_t k = 0; k < points.size(); ++k)
+    if (plan_.owner_of(Vec(domain_.wrap(0, points[k][0]), domain_.wrap(1, points[k][1]))) == rank) {
+      rows.push_back(static_cast<double>(k));
+      rows.insert(rows.end(), values.begin() + static_cast<std::ptrdiff_t>(k * width),
+                  values.begin() + static_cast<std::ptrdiff_t>((k + 1) * width));
+    }
   std::vector<std::vector<double>> outgoing(static_cast<std::size_t>(world_size()));
   for (int r = 0; r < world_size(); ++r)
     if (r != rank)
       outgoing[r] = rows;
-  const std::vector<double> received = exchange_rows(outgoing, 3);
-  for (std::size_t k = 0; k < received.size(); k += 3) {
-    const std::size_t t = static_cast<std::size_t>(received[k]);
-    velocity[0][t] = received[k + 1];
-    velocity[1][t] = received[k + 2];
+  const std::vector<double> received = exchange_rows(outgoing, width + 1);
+  for (std::size_t at = 0; at < received.size(); at += width + 1) {
+    const std::size_t k = static_cast<std::size_t>(received[at]);
+    std::copy(received.begin() + static_cast<std::ptrdiff_t>(at + 1),
+              received.begin() + static_cast<std::ptrdiff_t>(at + 1 + width),
+              values.begin() + static_cast<std::ptrdiff_t>(k * width));
   }
 }
 

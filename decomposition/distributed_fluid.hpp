@@ -63,9 +63,11 @@ public:
                      const std::vector<std::int32_t>& home) override;
   const std::vector<char>& ghosts_to_extend(const GhostParticles& ghosts) override;
   ExtensionCounts share_ghosts(GhostParticles& ghosts, const ExtensionCounts& mine) override;
-  void share_density_gradient(FluidFields& fields) override;
+  void share_halo(const std::vector<double*>& fields) override;
   void share_tracker_velocities(const PerAxis<const double*>& x, std::size_t count,
                                 const PerAxis<double*>& velocity) override;
+  void share_point_values(const std::vector<Vec>& points, std::size_t width,
+                          std::vector<double>& values) override;
   std::vector<double> sum(const std::vector<double>& partials, std::size_t slots) override;
   const std::vector<int>& tiles() const override { return tiles_; }
   const std::vector<char>& own_cells() const override { return own_cells_; }

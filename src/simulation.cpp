@@ -82,12 +82,13 @@ void Simulation::evaluate(double t, const std::vector<double>& y_flat,
   const StateView<const double> own(layout_, y_flat.data());
   const StateView<double> own_dydt(layout_, dydt_flat.data());
   if (exchange_ && !in_step_ && !home_tiles_fresh_)
-    throw std::logic_error("a run cut among ranks is evaluated outside a step only before its "
-                           "first step (its particles have left their owners' tiles since)");
+    throw std::logic_error("Simulation::evaluate: a run cut among ranks outside a step must "
+                           "first give its particles to their owners (settle_outside_step)");
   PhaseClock clock;
   // The points the passes see: this process's particles, or a rank's own particles and
   // its halo's, computing only its own (their home tiles; the halo's are -1).
   LocalFluid* local = exchange_ ? &exchange_->gather(own, mass_.data(), home_tile_) : nullptr;
+  local_ = local;
   const std::size_t n = local ? local->layout.fluid() : layout_.fluid();
   const StateView<const double> y =
       local ? StateView<const double>(local->layout, local->state.data()) : own;
@@ -127,8 +128,14 @@ void Simulation::evaluate(double t, const std::vector<double>& y_flat,
   phases_.ghosts += clock.lap();
   compute_density_gradient(scheme_, grid_, y.rho, fields_, ghost_points, ghosts_,
                            &neighbour_lists_);
-  if (exchange_)
-    exchange_->share_density_gradient(fields_);
+  if (exchange_) { // the halo's, from their owners, for the right-hand side
+    std::vector<double*> shared = {fields_.density_gradient[0].data(),
+                                   fields_.density_gradient[1].data()};
+    if (scheme_.shifting != Shifting::none)
+      shared.insert(shared.end(),
+                    {fields_.shift_velocity[0].data(), fields_.shift_velocity[1].data()});
+    exchange_->share_halo(shared);
+  }
   phases_.density_gradient += clock.lap();
   const HomeTiles home = local ? HomeTiles{local->home_tile.data(), &exchange_->tiles()}
                                : HomeTiles{in_step_ ? home_tile_.data() : nullptr, nullptr};
@@ -209,7 +216,17 @@ LedgerRow Simulation::make_row(double t, const std::vector<double>& y_flat,
   return row;
 }
 
+void Simulation::settle_outside_step() {
+  if (!exchange_ || in_step_ || home_tiles_fresh_)
+    return;
+  exchange_->migrate(layout_, y_, mass_); // the particles keep one process's order (keys)
+  fields_.resize(layout_.fluid());
+  home_tiles_now();
+}
+
 LedgerRow Simulation::current_row() {
+  // One process sums a row's energies outside a step in particle order, a cut run by tile.
+  refuse_cut("current_row");
   sample_this_step_ = true;
   evaluate(t_, y_, rk_.spare(y_.size()), 0);
   sample_this_step_ = false;
@@ -217,13 +234,17 @@ LedgerRow Simulation::current_row() {
 }
 
 const OutputFields& Simulation::output_fields() {
-  refuse_cut("output_fields");
+  settle_outside_step();
   const bool sampled = sample_this_step_;
   sample_this_step_ = false;
   std::vector<double>& dydt_flat = rk_.spare(y_.size());
   evaluate(t_, y_, dydt_flat, 0);
   sample_this_step_ = sampled;
-  compute_output_fields(scheme_.kernel, grid_, state(), fields_, ghost_points_, ghosts_, output_);
+  const StateView<const double> points =
+      local_ ? StateView<const double>(local_->layout, local_->state.data()) : state();
+  compute_output_fields(scheme_.kernel, grid_, points, fields_, ghost_points_, ghosts_, output_);
+  if (exchange_) // the halo's vorticity, which its owners computed from all its neighbours
+    exchange_->share_halo({output_.vorticity.data()});
   const StateView<const double> dydt(layout_, dydt_flat.data());
   for (int a = 0; a < dim; ++a)
     tracker_velocity_[a].assign(dydt.tracker[a], dydt.tracker[a] + layout_.trackers());
@@ -231,18 +252,33 @@ const OutputFields& Simulation::output_fields() {
 }
 
 std::vector<ProbeValues> Simulation::probe(const std::vector<Vec>& points) {
-  refuse_cut("probe");
   const OutputFields& out = output_fields();
-  const StateView<const double> y = state();
+  const StateView<const double> y =
+      local_ ? StateView<const double>(local_->layout, local_->state.data()) : state();
   const ProbeFields f{{fields_.position[0].data(), fields_.position[1].data()}, // wrapped
                       {y.u[0], y.u[1]},
                       fields_.pressure.data(),
                       fields_.volume.data(),
                       out.vorticity.data()};
-  std::vector<ProbeValues> values;
-  values.reserve(points.size());
-  for (const Vec& x : points)
-    values.push_back(shepard_probe(x, scheme_.kernel, grid_, f));
+  std::vector<ProbeValues> values(points.size());
+  for (std::size_t k = 0; k < points.size(); ++k) // a cut run: the points of its own cells
+    if (!exchange_ ||
+        exchange_->own_cells()[static_cast<std::size_t>(grid_.cell_of(
+            Vec(case_.domain.wrap(0, points[k][0]), case_.domain.wrap(1, points[k][1]))))])
+      values[k] = shepard_probe(points[k], scheme_.kernel, grid_, f);
+  if (exchange_) { // and the others' from their owners
+    constexpr std::size_t width = 4;
+    std::vector<double> rows(width * points.size());
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      const ProbeValues& v = values[k];
+      std::copy_n(std::array<double, width>{v.u, v.v, v.p, v.omega}.data(), width,
+                  rows.data() + width * k);
+    }
+    exchange_->share_point_values(points, width, rows);
+    for (std::size_t k = 0; k < points.size(); ++k)
+      values[k] = ProbeValues{rows[width * k], rows[width * k + 1], rows[width * k + 2],
+                              rows[width * k + 3]};
+  }
   return values;
 }
 
@@ -326,6 +362,7 @@ void Simulation::restore(const SimulationSnapshot& s) {
 }
 
 StagePowers Simulation::derivative(std::vector<double>& dydt) {
+  settle_outside_step();
   dydt.resize(y_.size());
   evaluate(t_, y_, dydt, 0);
   return last_powers_;

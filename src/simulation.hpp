@@ -71,10 +71,12 @@ public:
   // solids: the bodies with their motion, then the walls (geometry/ lays out ghosts).
   // The trackers of c.trackers are seeded here (seed_trackers).
   // With `exchange` (stage_exchange.hpp), `particles` are this rank's own of a run cut
-  // among ranks, advanced as one process would; the frames' fields, probes and surface
-  // stresses are then refused (they read one process's fluid: gather a snapshot to one
-  // process for them, decomposition/gathered_snapshot.hpp), snapshots and restores hold
-  // this rank's particles, and particles_inside_bodies counts this rank's only.
+  // among ranks, advanced as one process would. Probes then answer every point, as one
+  // process does; output_fields() holds the values of the rank's points (its own and its
+  // halo's, fluid_fields() too); current_row and the surface stresses are refused (they
+  // read one process's fluid: gather a snapshot to one process for them, decomposition/
+  // gathered_snapshot.hpp); snapshots and restores hold this rank's particles, and
+  // particles_inside_bodies counts this rank's only.
   Simulation(const Case& c, FluidParticles particles, std::vector<Solid> solids = {},
              std::shared_ptr<StageExchange> exchange = nullptr);
 
@@ -208,6 +210,7 @@ private:
   NeighbourLists neighbour_lists_; // found by the density gradient, read by the RHS
   RungeKutta4 rk_;
   std::shared_ptr<StageExchange> exchange_;
+  LocalFluid* local_ = nullptr; // the points of the last evaluated stage, when cut
   Energies initial_;
   double t_ = 0.0;
   long step_ = 0;
@@ -230,6 +233,9 @@ private:
   // A cut run outside a step: each particle's home tile is that of its cell now, as one
   // process sums an evaluation outside a step.
   void home_tiles_now();
+  // A cut run about to be evaluated outside a step: its particles to the owners of their
+  // cells now (their order, one process's, kept), and their home tiles those cells'.
+  void settle_outside_step();
   // Tile partials added in tile order: this process's, or every rank's when cut.
   std::vector<double> sum_tiles(const std::vector<double>& partials, std::size_t slots) const;
 };

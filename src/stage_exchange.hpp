@@ -48,8 +48,10 @@ public:
   // After it: every ghost's extended fields from the rank that extended it, and the
   // fallback counts summed over the ranks.
   virtual ExtensionCounts share_ghosts(GhostParticles& ghosts, const ExtensionCounts& mine) = 0;
-  // After the density gradient over the points: the halo's, from their owners.
-  virtual void share_density_gradient(FluidFields& fields) = 0;
+  // After a pass over the points: the halo points' values of these arrays (one value a
+  // point of the last gather), from their owners, whose sums saw all their neighbours
+  // (the density gradient and shift velocity between the passes, the vorticity).
+  virtual void share_halo(const std::vector<double*>& fields) = 0;
   // One flag a cell of the simulation's grid: this rank owns it (it reads the velocities
   // of the trackers in it).
   virtual const std::vector<char>& own_cells() const = 0;
@@ -57,6 +59,11 @@ public:
   // the rank that owns the cell it is in, which read it from its fluid.
   virtual void share_tracker_velocities(const PerAxis<const double*>& x, std::size_t count,
                                         const PerAxis<double*>& velocity) = 0;
+  // Values at points (every rank has them all; `width` values a point, one after the
+  // other), each from the rank that owns the point's cell (own_cells()), which computed
+  // it; the others' are replaced.
+  virtual void share_point_values(const std::vector<Vec>& points, std::size_t width,
+                                  std::vector<double>& values) = 0;
   // The partials of this rank's tiles (in the order of tiles()) summed with every
   // rank's in tile order.
   virtual std::vector<double> sum(const std::vector<double>& partials, std::size_t slots) = 0;

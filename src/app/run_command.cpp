@@ -224,12 +224,11 @@ RunOutcome run_case(const io::LoadedCase& loaded, const std::filesystem::path& o
     if (writer)
       io::write_probe_files(out, probe_names, record.probes.rows);
   };
-  // The probes read the fluid of one process; only the first rank keeps their rows.
+  // In a cut run each point is read by the rank that owns its cell and shared: every
+  // rank keeps the rows.
   auto sample_probes = [&](bool ledger_sample, bool end) {
     const std::vector<std::size_t> due = probes.due(sim.time(), ledger_sample, end);
-    if (due.empty())
-      return;
-    run->with_whole([&](Simulation& whole) { probes.sample(whole, due, record.probes); });
+    probes.sample(sim, due, record.probes);
     probes.done(due, sim.time());
   };
 

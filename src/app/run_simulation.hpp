@@ -1,9 +1,9 @@
 // The simulation of a run as this process holds it. One process: the Simulation itself.
 // Under mpirun with more than one rank: this rank's part of a run cut among the ranks
-// (decomposition/), which steps, and on rank 0 one process's copy of it, restored from the
-// ranks' gathered state whenever an output reads the fluid (frames, probes, body
-// surfaces, checkpoints, the last row), so that every file is the one process's. Rank 0
-// writes every file and prints; the others step beside it.
+// (decomposition/), which steps and reads the probes, and on rank 0 one process's copy of
+// it, restored from the ranks' gathered state whenever an output reads the whole fluid
+// (frames, body surfaces, checkpoints, the last row), so that every file is the one
+// process's. Rank 0 writes every file and prints; the others step beside it.
 #pragma once
 
 #include "case.hpp"

@@ -12,6 +12,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -65,10 +66,24 @@ TEST_CASE("A moving body in a walled tank cut among the ranks is bitwise one pro
     for (std::size_t k = 0; k < one.tracker_count(); ++k)
       trackers_differ += one.state().tracker[a][k] != mine.state().tracker[a][k];
   CHECK(sum_over_ranks(trackers_differ) == 0);
-  // What reads one process's fluid is refused, not answered wrong; so is an evaluation
-  // outside a step once the particles have left their owners' tiles.
-  CHECK_THROWS_AS(mine.output_fields(), std::logic_error);
+  // What reads one process's fluid is refused, not answered wrong.
   CHECK_THROWS_AS(mine.current_row(), std::logic_error);
+  // Probes on a line across the tank and around the body: each read by the owner of its
+  // cell, from its own and its halo's particles (their vorticity from their owners),
+  // outside a step once the particles have gone to the owners of their cells now.
+  std::vector<Vec> points;
+  for (int k = 0; k <= 200; ++k)
+    points.push_back(Vec(0.1 + 21.8 * k / 200.0, 1.7 + 1.6 * (k % 7) / 6.0));
+  const std::vector<ProbeValues> read = mine.probe(points), expected = one.probe(points);
+  long probes_differ = 0, finite = 0;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const ProbeValues &a = read[k], &b = expected[k];
+    finite += std::isfinite(b.omega);
+    for (const auto& [x, y] : {std::pair{a.u, b.u}, {a.v, b.v}, {a.p, b.p}, {a.omega, b.omega}})
+      probes_differ += !(x == y || (std::isnan(x) && std::isnan(y)));
+  }
+  CHECK(finite > 150);
+  CHECK(probes_differ == 0);
   const auto cut_states = test::particle_states(mine, true);
   if (world_rank() == 0)
     CHECK(cut_states == test::particle_states(one, false));
