@@ -6,13 +6,18 @@
 # figures. Cases: the paper's cylinder in its walled tank (ghosts of the body and the
 # walls, probes, trackers) at D/dx = 10 to tU/D = 1, the Taylor-Green box periodic in x
 # and y, and the ellipse (a body with curvature from 2 to 0.5 of the cylinder's). A
-# checkpoint written on 3 ranks restarts on 2 to the same files; a bad key exits 1 with
-# one message; a divergence exits 2 on every rank with one process's step and checkpoint.
+# checkpoint written on 3 ranks restarts on 2 to the same files; SIGTERM to mpirun stops
+# every rank with one checkpoint that restarts on 3 ranks to the same files; a bad key
+# exits 1 with one message; a divergence exits 2 on every rank with one process's step
+# and checkpoint.
 # Usage: ranks.sh DELTASPH CASES_DIR WORK_DIR MPIEXEC
 # shellcheck source=common.sh
 source "$(dirname "$0")/common.sh" "$@"
 # shellcheck source=run_files.sh
 source "$(dirname "$0")/run_files.sh"
+shopt -s nullglob
+pid= # a run in the background, stopped if the test fails before it ends
+trap 'test -z "$pid" || kill "$pid" 2>/dev/null || true' EXIT
 cases=$case
 mpiexec=$4
 export OMP_NUM_THREADS=1
@@ -70,6 +75,33 @@ ranks 2 run --restart "$work/cyl_re/checkpoints/checkpoint_000028.h5" >"$work/cy
   fail "restart on 2 ranks: $(tail -n 5 "$work/cyl_re.log")"
 grep -q "restarting from" "$work/cyl_re.log" || fail "no restart message"
 same_files "$work/cyl_1" "$work/cyl_re" '^(case\.toml|checkpoints/checkpoint_000055\.h5)$' 40
+
+# SIGTERM to mpirun after the first checkpoint: every rank stops at the same step and
+# they write its checkpoint together (the ranks exit 143; OpenMPI's mpirun itself exits 1
+# for a job it was told to end), and a restart on 3 ranks ends with the whole run's files.
+# mpirun itself in the background, not a subshell (as a function's `ranks ... &` would be)
+"$mpiexec" --oversubscribe --allow-run-as-root -np 2 "$app" run "${cylinder[@]}" \
+  --set time.checkpoint_every=0.25 --out "$work/cyl_sig" >"$work/cyl_sig.log" 2>&1 &
+pid=$!
+waited=0
+while ! compgen -G "$work/cyl_sig/checkpoints/checkpoint_[0-9]*.h5" >/dev/null; do
+  kill -0 $pid 2>/dev/null || fail "the run ended before its first checkpoint: $(tail -n 3 "$work/cyl_sig.log")"
+  sleep 0.1
+  waited=$((waited + 1))
+  test $waited -lt 900 || fail "no checkpoint after 90 s"
+done
+kill -TERM $pid
+status=0
+wait $pid || status=$?
+pid=
+test $status -ne 0 || fail "mpirun stopped by SIGTERM exited 0"
+test "$(grep -c 'stopped by SIGTERM' "$work/cyl_sig.log")" -eq 1 || fail "not one message: $(cat "$work/cyl_sig.log")"
+grep -q '"status": "interrupted"' "$work/cyl_sig/summary.json" || fail "the summary does not say interrupted"
+last=$(grep -o '"last_checkpoint": "[^"]*"' "$work/cyl_sig/summary.json" | cut -d'"' -f4) || true
+test -f "$last" || fail "the summary names no checkpoint"
+echo "stopped on 2 ranks (mpirun exit $status): $(grep 'stopped by' "$work/cyl_sig.log")"
+ranks 3 run --restart "$last" >"$work/cyl_sig_re.log" 2>&1 || fail "restart on 3 ranks: $(tail -n 5 "$work/cyl_sig_re.log")"
+same_files "$work/cyl_1" "$work/cyl_sig" '^(case\.toml|checkpoints/.*)$' 35
 
 # The Taylor-Green box, periodic in x and y (h/dx = 3), on 3 ranks.
 tg=("$cases/taylor_green.toml" --set resolution.dx=0.025 --set time.end=0.2
