@@ -285,18 +285,29 @@ const std::vector<char>& DistributedFluid::ghosts_to_extend(const GhostParticles
 ExtensionCounts DistributedFluid::share_ghosts(GhostParticles& ghosts,
                                                const ExtensionCounts& mine) {
   const ScopeTimer timer(exchange_s_);
-  // Each extended ghost to every other rank: its index, p, rho, V, u^C, u^V.
+  // Each extended ghost, its index, p, rho, V, u^C, u^V, to the ranks whose points can
+  // see it: the owner of its cell and the ranks whose halo holds that cell (a fluid
+  // particle within 2h of it lies within two cells). The others' copies of it go stale
+  // and are never read.
   constexpr std::size_t width = 4 + 2 * dim;
-  std::vector<double> rows;
-  for (std::size_t g = 0; g < ghosts.size(); ++g)
-    if (extend_[g])
-      rows.insert(rows.end(),
-                  {static_cast<double>(g), ghosts.pressure[g], ghosts.density[g], ghosts.volume[g],
-                   ghosts.u_C[0][g], ghosts.u_C[1][g], ghosts.u_V[0][g], ghosts.u_V[1][g]});
+  const int rank = world_rank();
   std::vector<std::vector<double>> outgoing(static_cast<std::size_t>(world_size()));
-  for (int r = 0; r < world_size(); ++r)
-    if (r != world_rank())
-      outgoing[r] = rows;
+  for (std::size_t g = 0; g < ghosts.size(); ++g) {
+    if (!extend_[g])
+      continue;
+    const std::initializer_list<double> row = {
+        static_cast<double>(g), ghosts.pressure[g], ghosts.density[g], ghosts.volume[g],
+        ghosts.u_C[0][g],       ghosts.u_C[1][g],   ghosts.u_V[0][g],  ghosts.u_V[1][g]};
+    const int cell = layout_.cell_of(
+        Vec(domain_.wrap(0, ghosts.position[0][g]), domain_.wrap(1, ghosts.position[1][g])));
+    const int owner = plan_.owner(cell);
+    if (owner != rank)
+      outgoing[static_cast<std::size_t>(owner)].insert(outgoing[owner].end(), row);
+    const auto [first, last] = plan_.receivers(cell);
+    for (const int* r = first; r != last; ++r)
+      if (*r != rank)
+        outgoing[static_cast<std::size_t>(*r)].insert(outgoing[*r].end(), row);
+  }
   const std::vector<double> received = exchange_rows(outgoing, width);
   for (std::size_t k = 0; k < received.size(); k += width) {
     const std::size_t g = static_cast<std::size_t>(received[k]);

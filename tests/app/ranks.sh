@@ -9,7 +9,7 @@
 # checkpoint written on 3 ranks restarts on 2 to the same files; SIGTERM to mpirun stops
 # every rank with one checkpoint that restarts on 3 ranks to the same files; a bad key
 # exits 1 with one message; a divergence exits 2 on every rank with one process's step
-# and checkpoint.
+# and checkpoint; `mpirun deltasph convergence` writes the one-process study.
 # Usage: ranks.sh DELTASPH CASES_DIR WORK_DIR MPIEXEC
 # shellcheck source=common.sh
 source "$(dirname "$0")/common.sh" "$@"
@@ -117,6 +117,13 @@ ellipse=("$cases/ellipse.toml" --set resolution.D_over_dx=8 --set time.end=0.5
 "$app" run "${ellipse[@]}" --out "$work/ell_1" 2>"$work/ell_1.log" || fail "one process: $(tail -n 3 "$work/ell_1.log")"
 ranks 2 run "${ellipse[@]}" --out "$work/ell_2" >"$work/ell_2.log" 2>&1 || fail "2 ranks: $(tail -n 5 "$work/ell_2.log")"
 same_files "$work/ell_1" "$work/ell_2" '^$' 10
+
+# The convergence study on 2 ranks: the same convergence.csv and runs.
+study=("$cases/cylinder.toml" --resolutions 8,10 --set time.end=0.3 --set render.enabled=false --threads 1)
+"$app" convergence "${study[@]}" --out "$work/conv_1" 2>"$work/conv_1.log" || fail "one process: $(tail -n 3 "$work/conv_1.log")"
+ranks 2 convergence "${study[@]}" --out "$work/conv_2" >"$work/conv_2.log" 2>&1 || fail "2 ranks: $(tail -n 5 "$work/conv_2.log")"
+cmp "$work/conv_1/convergence.csv" "$work/conv_2/convergence.csv" || fail "convergence.csv differs on 2 ranks"
+same_files "$work/conv_1/D_over_dx_10" "$work/conv_2/D_over_dx_10" '^$' 5
 
 # Bad input: exit 1, the message once.
 status=0
