@@ -64,14 +64,14 @@ void set_counters(SimulationSnapshot& s, const std::vector<double>& v) {
 
 } // namespace
 
-RunSimulation::RunSimulation(const Case& c, const FluidParticles& all,
-                             const std::vector<Solid>& solids, const SimulationSnapshot* restart) {
+RunSimulation::RunSimulation(const Case& c, FluidParticles all, const std::vector<Solid>& solids,
+                             const SimulationSnapshot* restart) {
   if (restart && restart->mass.size() != all.size())
     throw std::invalid_argument("the snapshot holds " + std::to_string(restart->mass.size()) +
                                 " fluid particles, this case " + std::to_string(all.size()));
   fluid_count_ = all.size();
   if (rank_count() == 1) {
-    stepper_ = std::make_unique<Simulation>(c, all, solids);
+    stepper_ = std::make_unique<Simulation>(c, std::move(all), solids);
     if (restart)
       stepper_->restore(*restart);
     whole_ = stepper_.get();
@@ -185,10 +185,11 @@ void abort_ranks(int status) {
   std::exit(status);
 }
 
-RunSimulation::RunSimulation(const Case& c, const FluidParticles& all,
-                             const std::vector<Solid>& solids, const SimulationSnapshot* restart)
-    : stepper_(std::make_unique<Simulation>(c, all, solids)), whole_(stepper_.get()),
-      fluid_count_(all.size()) {
+RunSimulation::RunSimulation(const Case& c, FluidParticles all, const std::vector<Solid>& solids,
+                             const SimulationSnapshot* restart)
+    : fluid_count_(all.size()) {
+  stepper_ = std::make_unique<Simulation>(c, std::move(all), solids);
+  whole_ = stepper_.get();
   if (restart)
     stepper_->restore(*restart);
 }

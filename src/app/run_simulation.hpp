@@ -42,7 +42,7 @@ public:
   // all: the case's fluid particles in one process's order; restart: a one-process
   // snapshot to continue from (any rank count may have written it). Throws
   // std::invalid_argument, on every rank, for a snapshot of another particle count.
-  RunSimulation(const Case& c, const FluidParticles& all, const std::vector<Solid>& solids,
+  RunSimulation(const Case& c, FluidParticles all, const std::vector<Solid>& solids,
                 const SimulationSnapshot* restart);
   ~RunSimulation();
 
