@@ -75,8 +75,9 @@ public:
   // process does; output_fields() holds the values of the rank's points (its own and its
   // halo's, fluid_fields() too); current_row and the surface stresses are refused (they
   // read one process's fluid: gather a snapshot to one process for them, decomposition/
-  // gathered_snapshot.hpp); snapshots and restores hold this rank's particles, and
-  // particles_inside_bodies counts this rank's only.
+  // gathered_snapshot.hpp); snapshots and restores hold this rank's particles,
+  // particles_inside_bodies counts this rank's only, and ghosts() holds current fields
+  // only where this rank's particles see them.
   Simulation(const Case& c, FluidParticles particles, std::vector<Solid> solids = {},
              std::shared_ptr<StageExchange> exchange = nullptr);
 

@@ -45,8 +45,9 @@ public:
   // Before the ghost extension: which ghosts this rank extends (those whose mirror node
   // lies in its cells, where it holds all the fluid the node's interpolation reads).
   virtual const std::vector<char>& ghosts_to_extend(const GhostParticles& ghosts) = 0;
-  // After it: every ghost's extended fields from the rank that extended it, and the
-  // fallback counts summed over the ranks.
+  // After it: the extended fields of the ghosts this rank's points can see, from the
+  // ranks that extended them (the others' go stale, unread), and the fallback counts
+  // summed over the ranks.
   virtual ExtensionCounts share_ghosts(GhostParticles& ghosts, const ExtensionCounts& mine) = 0;
   // After a pass over the points: the halo points' values of these arrays (one value a
   // point of the last gather), from their owners, whose sums saw all their neighbours
