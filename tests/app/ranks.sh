@@ -9,7 +9,8 @@
 # checkpoint written on 3 ranks restarts on 2 to the same files; SIGTERM to mpirun stops
 # every rank with one checkpoint that restarts on 3 ranks to the same files; a bad key
 # exits 1 with one message; a divergence exits 2 on every rank with one process's step
-# and checkpoint; `mpirun deltasph convergence` writes the one-process study.
+# and checkpoint; a rank killed makes mpirun fail, not hang; `mpirun deltasph
+# convergence` writes the one-process study.
 # Usage: ranks.sh DELTASPH CASES_DIR WORK_DIR MPIEXEC
 # shellcheck source=common.sh
 source "$(dirname "$0")/common.sh" "$@"
@@ -102,6 +103,24 @@ test -f "$last" || fail "the summary names no checkpoint"
 echo "stopped on 2 ranks (mpirun exit $status): $(grep 'stopped by' "$work/cyl_sig.log")"
 ranks 3 run --restart "$last" >"$work/cyl_sig_re.log" 2>&1 || fail "restart on 3 ranks: $(tail -n 5 "$work/cyl_sig_re.log")"
 same_files "$work/cyl_1" "$work/cyl_sig" '^(case\.toml|checkpoints/.*)$' 35
+
+# A rank that dies (SIGKILL) makes mpirun fail within seconds, never hang.
+"$mpiexec" --oversubscribe --allow-run-as-root -np 2 "$app" run "${cylinder[@]}" --set time.end=5 \
+  --out "$work/cyl_kill" >"$work/cyl_kill.log" 2>&1 &
+pid=$!
+waited=0
+until test "$(pgrep -P $pid -f deltasph | wc -l)" -eq 2 && test -s "$work/cyl_kill/ledger.csv"; do
+  sleep 0.1
+  waited=$((waited + 1))
+  test $waited -lt 600 || fail "the 2 ranks did not start: $(tail -n 3 "$work/cyl_kill.log")"
+done
+kill -KILL "$(pgrep -P $pid -f deltasph | tail -n 1)"
+status=0
+timeout 60 tail --pid=$pid -f /dev/null || fail "mpirun still runs 60 s after a rank died"
+wait $pid || status=$?
+pid=
+test $status -ne 0 || fail "mpirun exited 0 after a rank died"
+echo "a rank killed: mpirun exited $status"
 
 # The Taylor-Green box, periodic in x and y (h/dx = 3), on 3 ranks.
 tg=("$cases/taylor_green.toml" --set resolution.dx=0.025 --set time.end=0.2
