@@ -52,8 +52,8 @@ Options:
   --out DIR          output folder
   --set KEY=VALUE    override a case key by its dotted path, VALUE in TOML
                      syntax, e.g. --set resolution.dx=0.01 --set time.end=0.5
-  --threads N        OpenMP threads (default: all cores); results are bitwise
-                     the same for any N
+  --threads N        OpenMP threads (default: all cores; a rank's under mpirun);
+                     results are bitwise the same for any N
   --reuse            convergence: keep the finished runs already in DIR
   --window T0,T1     analyse: the window of the statistics [s]
   --restart FILE     continue the run saved in the checkpoint FILE, bit for bit
@@ -62,6 +62,10 @@ Options:
                      run folder that holds FILE
   -h, --help         this text
   --version          the version
+
+Several processes: `mpirun -np R deltasph run|convergence ...` cuts the run
+among R ranks (OpenMPI); every file is byte for byte the one-process run's, and
+a checkpoint restarts on any number of ranks.
 
 Exit status: 0 done, 1 bad input (the message names the file, key or line),
 2 the run diverged (the message gives the time and the first bad particle; the
