@@ -84,13 +84,7 @@ same_files "$work/cyl_1" "$work/cyl_re" '^(case\.toml|checkpoints/checkpoint_000
 "$mpiexec" --oversubscribe --allow-run-as-root -np 2 "$app" run "${cylinder[@]}" \
   --set time.checkpoint_every=0.25 --out "$work/cyl_sig" >"$work/cyl_sig.log" 2>&1 &
 pid=$!
-waited=0
-while ! compgen -G "$work/cyl_sig/checkpoints/checkpoint_[0-9]*.h5" >/dev/null; do
-  kill -0 $pid 2>/dev/null || fail "the run ended before its first checkpoint: $(tail -n 3 "$work/cyl_sig.log")"
-  sleep 0.1
-  waited=$((waited + 1))
-  test $waited -lt 900 || fail "no checkpoint after 90 s"
-done
+first_checkpoint "$work/cyl_sig" $pid "$work/cyl_sig.log" 90
 kill -TERM $pid
 status=0
 wait $pid || status=$?

@@ -102,13 +102,7 @@ test ! -e "$work/elsewhere" || fail "the refused restart wrote into $work/elsewh
 # with the files of the uninterrupted run.
 "$app" run "$case" "${settings[@]}" --out "$work/stopped" 2>"$work/stopped.log" &
 pid=$! # deltasph itself, not a subshell (as `run ... &` would be: a function runs in one)
-waited=0
-while ! compgen -G "$work/stopped/checkpoints/checkpoint_[0-9]*.h5" >/dev/null; do
-  kill -0 $pid 2>/dev/null || fail "the run ended before its first checkpoint: $(tail -n 3 "$work/stopped.log")"
-  sleep 0.1
-  waited=$((waited + 1))
-  test $waited -lt 600 || fail "no checkpoint after 60 s"
-done
+first_checkpoint "$work/stopped" $pid "$work/stopped.log" 60
 kill -TERM $pid
 status=0
 wait $pid || status=$?

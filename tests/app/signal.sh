@@ -29,13 +29,7 @@ settings=(--set resolution.D_over_dx=8 --set time.end=2.0 --set time.vtu_every=1
   exec "$app" run "$case" "${settings[@]}" --out "$work/stopped" 2>"$work/stopped.log"
 ) &
 pid=$!
-waited=0
-while ! compgen -G "$work/stopped/checkpoints/checkpoint_[0-9]*.h5" >/dev/null; do
-  kill -0 "$pid" 2>/dev/null || fail "the run ended before its first checkpoint: $(tail -n 3 "$work/stopped.log")"
-  sleep 0.1
-  waited=$((waited + 1))
-  test $waited -lt 600 || fail "no checkpoint after 60 s"
-done
+first_checkpoint "$work/stopped" "$pid" "$work/stopped.log" 60
 kill -INT "$pid"
 status=0
 wait "$pid" || status=$?
