@@ -357,8 +357,9 @@ void Simulation::restore(const SimulationSnapshot& s) {
   max_identity_residual_ = s.max_identity_residual;
   max_eq17_residual_ = s.max_eq17_residual;
   stages_evaluated_ = s.stages_evaluated;
-  if (exchange_)
-    home_tiles_now();
+  // A cut run's restored particles may lie outside its tiles (its own snapshot, taken
+  // after they moved): an evaluation outside a step gives them to their owners first.
+  home_tiles_fresh_ = false;
 }
 
 StagePowers Simulation::derivative(std::vector<double>& dydt) {

@@ -43,4 +43,25 @@ TEST_CASE("A Taylor-Green run cut among the ranks is bitwise one process's") {
   const auto cut_states = test::particle_states(mine, true);
   if (world_rank() == 0)
     CHECK(cut_states == test::particle_states(one, false));
+  // A rank's snapshot restored into it mid-run (as rank 0's copy of a run hands its
+  // counters back after a frame), some particles having left their owners' tiles since
+  // the step's migration: an evaluation outside the step still gives them to their
+  // owners first, and the probes read what one process reads.
+  const NeighbourGrid layout(c.domain, 2.0 * c.h(), grid_pad(c));
+  long off_owner = 0;
+  for (std::size_t i = 0; i < mine.fluid_count(); ++i) {
+    const Vec x(c.domain.wrap(0, mine.state().r[0][i]), c.domain.wrap(1, mine.state().r[1][i]));
+    off_owner += cut->partition().owner(layout.tile_of(layout.cell_of(x))) != world_rank();
+  }
+  REQUIRE(sum_over_ranks(off_owner) > 0);
+  mine.restore(mine.snapshot());
+  std::vector<Vec> points;
+  for (int k = 0; k < 40; ++k)
+    points.push_back(Vec(0.0125 + 0.025 * k, 0.5 + 0.4 * std::sin(0.7 * k)));
+  const std::vector<ProbeValues> read = mine.probe(points), expected = one.probe(points);
+  long differ = 0;
+  for (std::size_t k = 0; k < points.size(); ++k)
+    differ += read[k].u != expected[k].u || read[k].v != expected[k].v ||
+              read[k].p != expected[k].p || read[k].omega != expected[k].omega;
+  CHECK(differ == 0);
 }
