@@ -39,6 +39,23 @@ private:
   PhaseClock clock_;
 };
 
+// Particle i of y as a row (row_width values) at the end of rows.
+void append_row(std::vector<double>& rows, long id, std::uint64_t key,
+                const StateView<const double>& y, const double* mass, std::size_t i) {
+  rows.insert(rows.end(), {static_cast<double>(id), static_cast<double>(key), y.r[0][i], y.r[1][i],
+                           y.u[0][i], y.u[1][i], y.rho[i], mass[i]});
+}
+
+// A row's particle into place k of y (and mass).
+void read_row(const double* row, const StateView<double>& y, double* mass, std::size_t k) {
+  for (int a = 0; a < dim; ++a) {
+    y.r[a][k] = row[2 + a];
+    y.u[a][k] = row[4 + a];
+  }
+  y.rho[k] = row[6];
+  mass[k] = row[7];
+}
+
 Vec wrapped(const Domain& d, const StateView<const double>& y, std::size_t i) {
   return Vec(d.wrap(0, y.r[0][i]), d.wrap(1, y.r[1][i]));
 }
@@ -134,10 +151,7 @@ void DistributedFluid::migrate(StateLayout& layout, std::vector<double>& y,
       continue;
     }
     ++migrated_;
-    leaving[static_cast<std::size_t>(to)].insert(
-        leaving[static_cast<std::size_t>(to)].end(),
-        {static_cast<double>(id_[i]), static_cast<double>(key_[i]), v.r[0][i], v.r[1][i], v.u[0][i],
-         v.u[1][i], v.rho[i], mass[i]});
+    append_row(leaving[static_cast<std::size_t>(to)], id_[i], key_[i], v, mass.data(), i);
   }
   const std::vector<double> rows = exchange_rows(leaving, row_width);
   const std::size_t s = staying.size(), m = s + rows.size() / row_width;
@@ -172,12 +186,7 @@ void DistributedFluid::migrate(StateLayout& layout, std::vector<double>& y,
     }
     const double* row = rows.data() + (from - s) * row_width;
     ids[k] = static_cast<long>(row[0]);
-    for (int a = 0; a < dim; ++a) {
-      w.r[a][k] = row[2 + a];
-      w.u[a][k] = row[4 + a];
-    }
-    w.rho[k] = row[6];
-    next_mass[k] = row[7];
+    read_row(row, w, next_mass.data(), k);
   }
   layout = arrived;
   y.swap(next);
@@ -205,9 +214,7 @@ LocalFluid& DistributedFluid::gather(const StateView<const double>& y, const dou
   std::vector<std::vector<double>> outgoing(static_cast<std::size_t>(world_size()));
   sent_.assign(outgoing.size(), {});
   auto send = [&](int r, std::size_t i) {
-    outgoing[r].insert(outgoing[r].end(),
-                       {static_cast<double>(id_[i]), static_cast<double>(key_[i]), y.r[0][i],
-                        y.r[1][i], y.u[0][i], y.u[1][i], y.rho[i], mass[i]});
+    append_row(outgoing[r], id_[i], key_[i], y, mass, i);
     sent_[r].push_back(static_cast<std::int32_t>(i));
   };
   // To every other rank whose box reaches the particle's cell now, and to the owner of
@@ -256,13 +263,7 @@ LocalFluid& DistributedFluid::gather(const StateView<const double>& y, const dou
       local_.home_tile[k] = home[from];
       local_.own[from] = static_cast<std::int32_t>(k);
     } else {
-      const double* row = halo.data() + (from - n) * row_width;
-      for (int a = 0; a < dim; ++a) {
-        v.r[a][k] = row[2 + a];
-        v.u[a][k] = row[4 + a];
-      }
-      v.rho[k] = row[6];
-      local_.mass[k] = row[7];
+      read_row(halo.data() + (from - n) * row_width, v, local_.mass.data(), k);
       local_.home_tile[k] = -1;
       halo_place_[from - n] = static_cast<std::int32_t>(k);
     }
