@@ -283,34 +283,19 @@ const std::vector<char>& DistributedFluid::ghosts_to_extend(const GhostParticles
   return extend_;
 }
 
-ExtensionCounts DistributedFluid::share_ghosts(GhostParticles& ghosts,
-                                               const ExtensionCounts& mine) {
-  const ScopeTimer timer(exchange_s_);
-  // Each extended ghost, its index, p, rho, V, u^C, u^V, to the ranks whose points can
-  // see it: the owner of its cell and the ranks whose halo holds that cell (a fluid
-  // particle within 2h of it lies within two cells). The others' copies of it go stale
-  // and are never read.
-  constexpr std::size_t width = 4 + 2 * dim;
-  const int rank = world_rank();
-  std::vector<std::vector<double>> outgoing(static_cast<std::size_t>(world_size()));
-  for (std::size_t g = 0; g < ghosts.size(); ++g) {
-    if (!extend_[g])
-      continue;
-    const std::initializer_list<double> row = {
-        static_cast<double>(g), ghosts.pressure[g], ghosts.density[g], ghosts.volume[g],
-        ghosts.u_C[0][g],       ghosts.u_C[1][g],   ghosts.u_V[0][g],  ghosts.u_V[1][g]};
-    const int cell = layout_.cell_of(
-        Vec(domain_.wrap(0, ghosts.position[0][g]), domain_.wrap(1, ghosts.position[1][g])));
-    const int owner = plan_.owner(cell);
-    if (owner != rank)
-      outgoing[static_cast<std::size_t>(owner)].insert(outgoing[owner].end(), row);
-    const auto [first, last] = plan_.receivers(cell);
-    for (const int* r = first; r != last; ++r)
-      if (*r != rank)
-        outgoing[static_cast<std::size_t>(*r)].insert(outgoing[*r].end(), row);
-  }
-  const std::vector<double> received = exchange_rows(outgoing, width);
-  for (std::size_t k = 0; k < received.size(); k += width) {
+namespace {
+
+// An extended ghost's row: its index, p, rho, V, u^C, u^V.
+constexpr std::size_t ghost_row_width = 4 + 2 * dim;
+
+void append_ghost_row(const GhostParticles& ghosts, std::size_t g, std::vector<double>& rows) {
+  rows.insert(rows.end(),
+              {static_cast<double>(g), ghosts.pressure[g], ghosts.density[g], ghosts.volume[g],
+               ghosts.u_C[0][g], ghosts.u_C[1][g], ghosts.u_V[0][g], ghosts.u_V[1][g]});
+}
+
+void take_ghost_rows(const std::vector<double>& received, GhostParticles& ghosts) {
+  for (std::size_t k = 0; k < received.size(); k += ghost_row_width) {
     const std::size_t g = static_cast<std::size_t>(received[k]);
     ghosts.pressure[g] = received[k + 1];
     ghosts.density[g] = received[k + 2];
@@ -320,8 +305,43 @@ ExtensionCounts DistributedFluid::share_ghosts(GhostParticles& ghosts,
       ghosts.u_V[a][g] = received[k + 6 + a];
     }
   }
+}
+
+} // namespace
+
+ExtensionCounts DistributedFluid::share_ghosts(GhostParticles& ghosts,
+                                               const ExtensionCounts& mine) {
+  const ScopeTimer timer(exchange_s_);
+  // Each extended ghost to the ranks whose points can see it: the owner of its cell and
+  // the ranks whose halo holds that cell (a fluid particle within 2h of it lies within
+  // two cells). The others' copies of it go stale and are never read.
+  const int rank = world_rank();
+  std::vector<std::vector<double>> outgoing(static_cast<std::size_t>(world_size()));
+  for (std::size_t g = 0; g < ghosts.size(); ++g) {
+    if (!extend_[g])
+      continue;
+    const int cell = layout_.cell_of(
+        Vec(domain_.wrap(0, ghosts.position[0][g]), domain_.wrap(1, ghosts.position[1][g])));
+    const int owner = plan_.owner(cell);
+    if (owner != rank)
+      append_ghost_row(ghosts, g, outgoing[static_cast<std::size_t>(owner)]);
+    const auto [first, last] = plan_.receivers(cell);
+    for (const int* r = first; r != last; ++r)
+      if (*r != rank)
+        append_ghost_row(ghosts, g, outgoing[static_cast<std::size_t>(*r)]);
+  }
+  take_ghost_rows(exchange_rows(outgoing, ghost_row_width), ghosts);
   return ExtensionCounts{sum_over_ranks(static_cast<long>(mine.shepard)),
                          sum_over_ranks(static_cast<long>(mine.empty))};
+}
+
+void DistributedFluid::collect_ghosts(GhostParticles& ghosts) {
+  std::vector<std::vector<double>> outgoing(static_cast<std::size_t>(world_size()));
+  if (world_rank() != 0)
+    for (std::size_t g = 0; g < ghosts.size(); ++g)
+      if (extend_[g])
+        append_ghost_row(ghosts, g, outgoing[0]);
+  take_ghost_rows(exchange_rows(outgoing, ghost_row_width), ghosts);
 }
 
 void DistributedFluid::share_halo(const std::vector<double*>& fields) {

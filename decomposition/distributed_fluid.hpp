@@ -63,6 +63,7 @@ public:
                      const std::vector<std::int32_t>& home) override;
   const std::vector<char>& ghosts_to_extend(const GhostParticles& ghosts) override;
   ExtensionCounts share_ghosts(GhostParticles& ghosts, const ExtensionCounts& mine) override;
+  void collect_ghosts(GhostParticles& ghosts) override;
   void share_halo(const std::vector<double*>& fields) override;
   void share_tracker_velocities(const PerAxis<const double*>& x, std::size_t count,
                                 const PerAxis<double*>& velocity) override;

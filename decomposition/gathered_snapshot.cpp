@@ -11,9 +11,9 @@ namespace dsph::decomposition {
 
 namespace {
 
-// A particle's row: its key, the state's particle blocks, its mass.
+// A particle's row: the state's particle blocks, its mass.
 constexpr std::size_t blocks = StateLayout::particle_blocks;
-constexpr std::size_t row_width = blocks + 2;
+constexpr std::size_t row_width = blocks + 1;
 
 std::size_t fluid_of(const SimulationSnapshot& s, std::size_t trackers) {
   const std::size_t n = s.mass.size();
@@ -44,35 +44,57 @@ SimulationSnapshot with_particles(const SimulationSnapshot& from, std::size_t tr
 
 } // namespace
 
+std::vector<double> gather_in_key_order(const std::vector<double>& rows, std::size_t width,
+                                        const std::vector<std::uint64_t>& keys) {
+  if (rows.size() != keys.size() * width)
+    throw std::invalid_argument("gather_in_key_order: " + std::to_string(rows.size()) +
+                                " values for " + std::to_string(keys.size()) + " rows of " +
+                                std::to_string(width));
+  std::vector<std::vector<double>> outgoing(static_cast<std::size_t>(world_size()));
+  std::vector<double>& keyed = outgoing[0];
+  keyed.reserve(keys.size() * (width + 1));
+  for (std::size_t k = 0; k < keys.size(); ++k) {
+    keyed.push_back(static_cast<double>(keys[k]));
+    keyed.insert(keyed.end(), rows.begin() + static_cast<std::ptrdiff_t>(k * width),
+                 rows.begin() + static_cast<std::ptrdiff_t>((k + 1) * width));
+  }
+  const std::vector<double> received = exchange_rows(outgoing, width + 1);
+  if (world_rank() != 0)
+    return {};
+  const std::size_t total = received.size() / (width + 1);
+  std::vector<std::uint64_t> all_keys(total);
+  for (std::size_t k = 0; k < total; ++k)
+    all_keys[k] = static_cast<std::uint64_t>(received[k * (width + 1)]);
+  const std::vector<std::int32_t> order = key_order(all_keys);
+  std::vector<double> ordered;
+  ordered.reserve(total * width);
+  for (std::size_t k = 0; k < total; ++k) {
+    const double* row = received.data() + static_cast<std::size_t>(order[k]) * (width + 1) + 1;
+    ordered.insert(ordered.end(), row, row + width);
+  }
+  return ordered;
+}
+
 SimulationSnapshot gather_snapshot(const SimulationSnapshot& own, std::size_t trackers,
                                    const std::vector<std::uint64_t>& keys) {
   const std::size_t n = fluid_of(own, trackers);
   if (keys.size() != n)
     throw std::invalid_argument("gather_snapshot: " + std::to_string(keys.size()) + " keys for " +
                                 std::to_string(n) + " particles");
-  std::vector<std::vector<double>> outgoing(static_cast<std::size_t>(world_size()));
-  std::vector<double>& rows = outgoing[0];
+  std::vector<double> rows;
   rows.reserve(n * row_width);
   for (std::size_t k = 0; k < n; ++k) {
-    rows.push_back(static_cast<double>(keys[k]));
     for (std::size_t b = 0; b < blocks; ++b)
       rows.push_back(own.state[b * n + k]);
     rows.push_back(own.mass[k]);
   }
-  const std::vector<double> received = exchange_rows(outgoing, row_width);
+  const std::vector<double> ordered = gather_in_key_order(rows, row_width, keys);
   if (world_rank() != 0)
     return own;
-  const std::size_t total = received.size() / row_width;
-  std::vector<std::uint64_t> all_keys(total);
-  for (std::size_t k = 0; k < total; ++k)
-    all_keys[k] = static_cast<std::uint64_t>(received[k * row_width]);
-  const std::vector<std::int32_t> order = key_order(all_keys);
-  auto row = [&](std::size_t k) {
-    return received.data() + static_cast<std::size_t>(order[k]) * row_width;
-  };
   return with_particles(
-      own, trackers, total, [&](std::size_t b, std::size_t k) { return row(k)[1 + b]; },
-      [&](std::size_t k) { return row(k)[1 + blocks]; });
+      own, trackers, ordered.size() / row_width,
+      [&](std::size_t b, std::size_t k) { return ordered[k * row_width + b]; },
+      [&](std::size_t k) { return ordered[k * row_width + blocks]; });
 }
 
 SimulationSnapshot own_part(const SimulationSnapshot& whole, std::size_t trackers,

@@ -25,6 +25,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <sstream>
 #include <stdexcept>
 
 namespace dsph::io {
@@ -178,9 +179,7 @@ vtkSmartPointer<vtkUnstructuredGrid> vertex_grid(const std::vector<double>& x,
   return grid;
 }
 
-} // namespace
-
-void write_vtu(const ParticleFrame& f, const std::string& path) {
+vtkSmartPointer<vtkUnstructuredGrid> particle_grid(const ParticleFrame& f) {
   check_frame(f);
   vtkSmartPointer<vtkUnstructuredGrid> grid = vertex_grid(f.x, f.y);
   vtkPointData* data = grid->GetPointData();
@@ -198,8 +197,61 @@ void write_vtu(const ParticleFrame& f, const std::string& path) {
   data->AddArray(vector_array("normal", f.normal_x, f.normal_y));
   data->AddArray(vector_array("u_B", f.uB_x, f.uB_y));
   add_time(grid, f.time);
+  return grid;
+}
 
-  write_grid(grid, path);
+// The XML name of a data array's type, as VTK's writer puts it in the pieces.
+const char* xml_type(vtkDataArray* array) {
+  switch (array->GetDataType()) {
+  case VTK_INT:
+    return "Int32";
+  case VTK_DOUBLE:
+    return "Float64";
+  default:
+    throw std::logic_error(std::string("particle_output: no XML type for the array ") +
+                           array->GetName());
+  }
+}
+
+} // namespace
+
+void write_vtu(const ParticleFrame& f, const std::string& path) {
+  write_grid(particle_grid(f), path);
+}
+
+void write_particle_pvtu(const std::vector<std::string>& pieces, const std::string& path) {
+  // The arrays the pieces carry: those of a particle frame's grid, with no particle in it.
+  vtkSmartPointer<vtkUnstructuredGrid> grid = particle_grid(ParticleFrame{});
+  vtkPointData* data = grid->GetPointData();
+  std::ostringstream text;
+  text << "<?xml version=\"1.0\"?>\n"
+       << "<VTKFile type=\"PUnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
+          "header_type=\"UInt64\">\n"
+       << "  <PUnstructuredGrid GhostLevel=\"0\">\n"
+       << "    <PPointData Vectors=\"" << data->GetVectors()->GetName() << "\">\n";
+  for (int k = 0; k < data->GetNumberOfArrays(); ++k) {
+    vtkDataArray* array = data->GetArray(k);
+    text << "      <PDataArray type=\"" << xml_type(array) << "\" Name=\"" << array->GetName()
+         << "\"";
+    if (array->GetNumberOfComponents() > 1)
+      text << " NumberOfComponents=\"" << array->GetNumberOfComponents() << "\"";
+    text << "/>\n";
+  }
+  text << "    </PPointData>\n"
+       << "    <PPoints>\n"
+       << "      <PDataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\"/>\n"
+       << "    </PPoints>\n"
+       << "    <PCells>\n"
+       << "      <PDataArray type=\"Int64\" Name=\"connectivity\"/>\n"
+       << "      <PDataArray type=\"Int64\" Name=\"offsets\"/>\n"
+       << "      <PDataArray type=\"UInt8\" Name=\"types\"/>\n"
+       << "    </PCells>\n";
+  // The pieces' names are the series' own (letters, digits, '_', '-', '.'): no escaping.
+  for (const std::string& piece : pieces)
+    text << "    <Piece Source=\"" << piece << "\"/>\n";
+  text << "  </PUnstructuredGrid>\n"
+       << "</VTKFile>\n";
+  write_file_atomically(path, text.str());
 }
 
 void write_vtu(const TrackerFrame& f, const std::string& path) {

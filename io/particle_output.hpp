@@ -68,6 +68,11 @@ struct OutlineFrame {
 // Both carry the time as the one-value field array `TimeValue`, which ParaView reads.
 void write_vtu(const ParticleFrame& frame, const std::string& path);
 void write_vtu(const OutlineFrame& frame, const std::string& path);
+// One particle frame cut into pieces, each a particle .vtu of write_vtu (the fluid of one
+// rank, say): the .pvtu (VTK's parallel unstructured grid) at `path` that ParaView opens as
+// one data set, declaring the arrays the pieces carry and listing `pieces`, their paths
+// relative to the .pvtu's folder. Through dsph::AtomicFile, like the pieces.
+void write_particle_pvtu(const std::vector<std::string>& pieces, const std::string& path);
 // Trackers: one VTK_VERTEX cell per tracker; point arrays `band` and `velocity` (3 comp.).
 void write_vtu(const TrackerFrame& frame, const std::string& path);
 

@@ -30,10 +30,15 @@ bool valid_name(const std::string& name) {
   return true;
 }
 
-std::string file_name(const std::string& name, std::size_t index) {
+// name_NNNNNN.vtu, name_NNNNNN.pvtu, or piece K of it, name_NNNNNN_K.vtu.
+std::string file_name(const std::string& name, std::size_t index, const char* extension = ".vtu") {
   char digits[32];
-  std::snprintf(digits, sizeof digits, "_%06zu.vtu", index);
-  return name + digits;
+  std::snprintf(digits, sizeof digits, "_%06zu", index);
+  return name + digits + extension;
+}
+
+std::string piece_name(const std::string& name, std::size_t index, int piece) {
+  return file_name(name, index, ("_" + std::to_string(piece) + ".vtu").c_str());
 }
 
 // Shortest text that reads back to the same double, so a resumed series keeps its
@@ -114,15 +119,39 @@ fs::path VtkSeries::file_path(std::size_t index) const {
   return dir_ / name_ / file_name(name_, index);
 }
 
-template <class Frame> void VtkSeries::append(const Frame& frame) {
-  write_vtu(frame, file_path(times_.size()).string());
-  times_.push_back(frame.time);
+fs::path VtkSeries::pvtu_path(std::size_t index) const {
+  return dir_ / name_ / file_name(name_, index, ".pvtu");
+}
+
+fs::path VtkSeries::piece_path(const fs::path& dir, const std::string& name, std::size_t index,
+                               int piece) {
+  return dir / name / piece_name(name, index, piece);
+}
+
+void VtkSeries::add(double time, const fs::path& file) {
+  times_.push_back(time);
+  files_.push_back(name_ + "/" + file.filename().string());
   try {
     write_pvd();
   } catch (...) {
     times_.pop_back();
+    files_.pop_back();
     throw;
   }
+}
+
+template <class Frame> void VtkSeries::append(const Frame& frame) {
+  write_vtu(frame, file_path(times_.size()).string());
+  add(frame.time, file_path(times_.size()));
+}
+
+void VtkSeries::write_pieces(double time, int pieces) {
+  const std::size_t index = times_.size();
+  std::vector<std::string> names;
+  for (int k = 0; k < pieces; ++k)
+    names.push_back(piece_name(name_, index, k));
+  write_particle_pvtu(names, pvtu_path(index).string());
+  add(time, pvtu_path(index));
 }
 
 void VtkSeries::write(const ParticleFrame& frame) {
@@ -145,7 +174,7 @@ void VtkSeries::write_pvd() const {
   for (std::size_t i = 0; i < times_.size(); ++i) {
     // The name is restricted to characters that need no escaping in XML.
     text << "    <DataSet timestep=\"" << format_time(times_[i])
-         << "\" group=\"\" part=\"0\" file=\"" << name_ << '/' << file_name(name_, i) << "\"/>\n";
+         << "\" group=\"\" part=\"0\" file=\"" << files_[i] << "\"/>\n";
   }
   text << "  </Collection>\n"
        << "</VTKFile>\n";
@@ -153,33 +182,49 @@ void VtkSeries::write_pvd() const {
 }
 
 void VtkSeries::resume(std::size_t frames_kept, const std::vector<double>& times) {
-  if (times.size() < frames_kept) {
+  std::vector<PvdEntry> entries;
+  for (std::size_t i = 0; i < times.size(); ++i)
+    entries.push_back(PvdEntry{times[i], name_ + "/" + file_name(name_, i)});
+  resume(frames_kept, entries);
+}
+
+void VtkSeries::resume(std::size_t frames_kept, const std::vector<PvdEntry>& entries) {
+  if (entries.size() < frames_kept) {
     throw std::invalid_argument("cannot resume the series '" + pvd_path().string() + "' at " +
                                 std::to_string(frames_kept) + " frames: only " +
-                                std::to_string(times.size()) + " times given");
+                                std::to_string(entries.size()) + " times given");
   }
   for (std::size_t i = 0; i < frames_kept; ++i) {
     std::error_code error;
-    if (!fs::is_regular_file(file_path(i), error)) {
+    if (!fs::is_regular_file(dir_ / entries[i].file, error)) {
       throw std::runtime_error("cannot resume the series '" + pvd_path().string() + "': '" +
-                               file_path(i).string() + "' is missing");
+                               (dir_ / entries[i].file).string() + "' is missing");
     }
   }
-  times_.assign(times.begin(), times.begin() + static_cast<std::ptrdiff_t>(frames_kept));
+  times_.clear();
+  files_.clear();
+  for (std::size_t i = 0; i < frames_kept; ++i) {
+    times_.push_back(entries[i].time);
+    files_.push_back(entries[i].file);
+  }
   write_pvd();
   // Frames written after the checkpoint are redone by the restarted run; drop them now
-  // so the folder never holds files from two different runs.
+  // (whole, or a .pvtu and its pieces, whatever the number of ranks that wrote them) so
+  // the folder never holds files from two different runs.
   for (std::size_t i = frames_kept;; ++i) {
     std::error_code error;
-    if (!fs::remove(file_path(i), error)) {
+    bool removed = fs::remove(file_path(i), error);
+    removed = fs::remove(pvtu_path(i), error) || removed;
+    for (int k = 0; fs::remove(piece_path(dir_, name_, i, k), error); ++k)
+      removed = true;
+    if (!removed)
       break;
-    }
   }
 }
 
 void VtkSeries::resume(std::size_t frames_kept) {
   // Nothing to read back when nothing is kept (the .pvd may not exist yet).
-  resume(frames_kept, frames_kept == 0 ? std::vector<double>{} : read_pvd_times(pvd_path()));
+  resume(frames_kept, frames_kept == 0 ? std::vector<PvdEntry>{} : read_pvd(pvd_path()));
 }
 
 std::vector<PvdEntry> read_pvd(const fs::path& pvd) {

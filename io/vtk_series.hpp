@@ -11,6 +11,12 @@
 
 namespace dsph::io {
 
+// One entry of a .pvd collection: its time and its file, as written there.
+struct PvdEntry {
+  double time = 0;
+  std::string file;
+};
+
 // The series `name` in `dir` is the collection dir/name.pvd and the files
 // dir/name/name_000000.vtu, name_000001.vtu, ... (index = number of frames written
 // before it). Every write() adds the next file, then rewrites the whole .pvd listing
@@ -35,6 +41,13 @@ public:
   void write(const ParticleFrame& frame);
   void write(const OutlineFrame& frame);
   void write(const TrackerFrame& frame);
+  // A particle frame cut into `pieces` pieces, each written by its own writer (a rank)
+  // with write_vtu to piece_path(dir, name, frames(), k), k < pieces, before this call:
+  // adds the .pvtu that joins them (pvtu_path(frames())) and rewrites the .pvd listing it.
+  void write_pieces(double time, int pieces);
+  // dir/name/name_NNNNNN_K.vtu: piece K of frame NNNNNN of the series `name` in `dir`.
+  static std::filesystem::path piece_path(const std::filesystem::path& dir, const std::string& name,
+                                          std::size_t index, int piece);
 
   // Continues a series whose first `frames_kept` files are already on disk and whose
   // times are times[0 .. frames_kept) (times may be longer, e.g. read from a .pvd that
@@ -43,27 +56,28 @@ public:
   // frames_kept. Throws std::invalid_argument if times is too short and
   // std::runtime_error naming the first kept file that is missing.
   void resume(std::size_t frames_kept, const std::vector<double>& times);
-  // The same with the times read back from the existing .pvd (read_pvd_times).
+  // The same with the times and files read back from the existing .pvd (read_pvd): its
+  // frames may be whole .vtu files or .pvtu files of pieces (written by any number of
+  // ranks), and the folder's files numbered frames_kept and above go, pieces included.
   void resume(std::size_t frames_kept);
 
   std::size_t frames() const { return times_.size(); }
   const std::vector<double>& times() const { return times_; }
   std::filesystem::path pvd_path() const;
-  std::filesystem::path file_path(std::size_t index) const;
+  std::filesystem::path file_path(std::size_t index) const; // name_NNNNNN.vtu
+  std::filesystem::path pvtu_path(std::size_t index) const; // name_NNNNNN.pvtu
 
 private:
   template <class Frame> void append(const Frame& frame);
+  // The frame now on disk at `file`: listed, then the .pvd rewritten.
+  void add(double time, const std::filesystem::path& file);
+  void resume(std::size_t frames_kept, const std::vector<PvdEntry>& entries);
   void write_pvd() const;
 
   std::filesystem::path dir_;
   std::string name_;
   std::vector<double> times_;
-};
-
-// One entry of a .pvd collection: its time and its file, as written there.
-struct PvdEntry {
-  double time = 0;
-  std::string file;
+  std::vector<std::string> files_; // each frame's file, relative to dir_
 };
 
 // Reads back the DataSet entries of a .pvd collection in file order. Throws

@@ -10,25 +10,19 @@
 
 namespace dsph {
 
-std::vector<Vec> viscous_traction(const SchemeParameters& scheme, const NeighbourGrid& fluid_grid,
-                                  const StateView<const double>& y, const FluidFields& fields,
-                                  const GhostParticles& ghosts,
-                                  const std::vector<double>& sight_planes, std::int32_t solid,
-                                  const std::vector<Vec>& stations,
-                                  const std::vector<double>& lengths) {
+std::vector<Vec> ghost_viscous_forces(const SchemeParameters& scheme,
+                                      const NeighbourGrid& fluid_grid,
+                                      const StateView<const double>& y, const FluidFields& fields,
+                                      const GhostParticles& ghosts,
+                                      const std::vector<double>& sight_planes, std::int32_t solid,
+                                      const std::vector<char>* computed) {
   const WendlandC2& kernel = scheme.kernel;
   const double K = SchemeParameters::viscous_K;
-  const Domain& domain = fluid_grid.domain();
   const PerAxis<const double*> r{fields.position[0].data(), fields.position[1].data()};
   const double* V = fields.volume.data();
-  const std::size_t n = stations.size();
-  std::vector<Vec> force(n, Vec::Zero());
-  if (n == 0)
-    return force;
-  const WendlandC2 spread(std::max(kernel.h(), *std::max_element(lengths.begin(), lengths.end())));
-  std::vector<double> weight(n);
+  std::vector<Vec> force(ghosts.size(), Vec::Zero());
   for (std::size_t j = 0; j < ghosts.size(); ++j) {
-    if (ghosts.solid[j] != solid)
+    if (ghosts.solid[j] != solid || (computed && !(*computed)[j]))
       continue;
     const Vec x_j(ghosts.position[0][j], ghosts.position[1][j]);
     const Vec sight(ghosts.sight[0][j], ghosts.sight[1][j]);
@@ -43,8 +37,29 @@ std::vector<Vec> viscous_traction(const SchemeParameters& scheme, const Neighbou
       const Vec gradW = kernel.gradient_factor(std::sqrt(r2)) * r_ij;
       f -= V[i] * scheme.mu * ((pi_ij * ghosts.volume[j]) * gradW);
     });
+    force[j] = f;
+  }
+  return force;
+}
+
+std::vector<Vec> spread_onto_stations(const Domain& domain, const WendlandC2& kernel,
+                                      const GhostParticles& ghosts, std::int32_t solid,
+                                      const std::vector<Vec>& ghost_force,
+                                      const std::vector<Vec>& stations,
+                                      const std::vector<double>& lengths) {
+  const std::size_t n = stations.size();
+  std::vector<Vec> force(n, Vec::Zero());
+  if (n == 0)
+    return force;
+  const WendlandC2 spread(std::max(kernel.h(), *std::max_element(lengths.begin(), lengths.end())));
+  std::vector<double> weight(n);
+  for (std::size_t j = 0; j < ghosts.size(); ++j) {
+    if (ghosts.solid[j] != solid)
+      continue;
+    const Vec& f = ghost_force[j];
     // Shared among the stations near the ghost's surface point.
-    const Vec surface(0.5 * (x_j[0] + ghosts.mirror[0][j]), 0.5 * (x_j[1] + ghosts.mirror[1][j]));
+    const Vec surface(0.5 * (ghosts.position[0][j] + ghosts.mirror[0][j]),
+                      0.5 * (ghosts.position[1][j] + ghosts.mirror[1][j]));
     double total = 0.0, nearest = std::numeric_limits<double>::infinity();
     std::size_t closest = 0;
     for (std::size_t k = 0; k < n; ++k) {

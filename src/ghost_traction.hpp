@@ -27,22 +27,31 @@
 
 namespace dsph {
 
-// Each ghost's force is shared among the stations within 2 s of its surface point (the
-// midpoint of the ghost and its mirror node) with weights W_s(distance), W the Wendland
-// kernel of smoothing length s = the larger of h and the longest of `lengths`, and
-// normalised, so that no force is lost; a ghost with no station that near goes whole to
-// the nearest one. Shared over the nodes alone (s = the node spacing, D/dx = 20) the
+// eq. (12)'s viscous force of the fluid on each ghost j of `solid` [N/m]: zero for the
+// other solids' ghosts and, with `computed`, where computed[j] is 0 (a rank of a cut run
+// computes the ghosts in its cells, whose fluid neighbours it holds). fluid_grid holds
+// the fluid positions of `fields`, with p and V; the ghosts hold u_V and V of the same
+// state; sight_planes are GhostParticles::sight_planes.
+std::vector<Vec> ghost_viscous_forces(const SchemeParameters& scheme,
+                                      const NeighbourGrid& fluid_grid,
+                                      const StateView<const double>& y, const FluidFields& fields,
+                                      const GhostParticles& ghosts,
+                                      const std::vector<double>& sight_planes, std::int32_t solid,
+                                      const std::vector<char>* computed = nullptr);
+
+// The ghosts' forces of `solid` spread onto stations along its surface, station k standing
+// for lengths[k] of it: the traction of the fluid on the solid at each [Pa = N/m^2 per
+// unit depth]. Each ghost's force is shared among the stations within 2 s of its surface
+// point (the midpoint of the ghost and its mirror node) with weights W_s(distance), W the
+// Wendland kernel of smoothing length s = the larger of h and the longest of `lengths`,
+// and normalised, so that no force is lost; a ghost with no station that near goes whole
+// to the nearest one. Shared over the nodes alone (s = the node spacing, D/dx = 20) the
 // lattice of the ghosts shows through: Cf jumps by a third from node to node; over h it
 // reads as a smooth curve, as the kernel sums it comes from are smooth on that scale.
-// fluid_grid holds the fluid positions of `fields`, with p and V; the ghosts hold
-// u_V and V of the same state; sight_planes are GhostParticles::sight_planes.
-// Returns the traction of the fluid on the solid at each station [Pa = N/m^2 per unit
-// depth].
-std::vector<Vec> viscous_traction(const SchemeParameters& scheme, const NeighbourGrid& fluid_grid,
-                                  const StateView<const double>& y, const FluidFields& fields,
-                                  const GhostParticles& ghosts,
-                                  const std::vector<double>& sight_planes, std::int32_t solid,
-                                  const std::vector<Vec>& stations,
-                                  const std::vector<double>& lengths);
+std::vector<Vec> spread_onto_stations(const Domain& domain, const WendlandC2& kernel,
+                                      const GhostParticles& ghosts, std::int32_t solid,
+                                      const std::vector<Vec>& force,
+                                      const std::vector<Vec>& stations,
+                                      const std::vector<double>& lengths);
 
 } // namespace dsph

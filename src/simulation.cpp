@@ -67,14 +67,19 @@ Simulation::Simulation(const Case& c, FluidParticles particles, std::vector<Soli
     home_tiles_now();
 }
 
-void Simulation::home_tiles_now() {
+std::vector<std::int32_t> Simulation::tiles_of_cells_now() const {
   const std::size_t n = layout_.fluid();
   const StateView<const double> y = state();
-  home_tile_.resize(n);
-  home_tiles_fresh_ = true;
+  std::vector<std::int32_t> tiles(n);
   for (std::size_t i = 0; i < n; ++i)
-    home_tile_[i] = grid_.tile_of(
+    tiles[i] = grid_.tile_of(
         grid_.cell_of(Vec(case_.domain.wrap(0, y.r[0][i]), case_.domain.wrap(1, y.r[1][i]))));
+  return tiles;
+}
+
+void Simulation::home_tiles_now() {
+  home_tile_ = tiles_of_cells_now();
+  home_tiles_fresh_ = true;
 }
 
 void Simulation::evaluate(double t, const std::vector<double>& y_flat,
@@ -193,15 +198,15 @@ LedgerRow Simulation::make_row(double t, const std::vector<double>& y_flat,
   const StateView<const double> y(layout_, y_flat.data());
   LedgerRow row;
   row.t = t;
-  // In a step, per home tile as a decomposition adds them (the ranks' sum when cut).
-  if (exchange_ || in_step_)
-    row.energies = energies_from(
-        sum_tiles(energy_partials(y, mass_.data(), layout_.fluid(), scheme_.eos, scheme_.gravity,
-                                  home_tile_.data(), exchange_ ? &exchange_->tiles() : nullptr,
-                                  grid_.tile_count()),
-                  3));
-  else
-    row.energies = compute_energies(y, mass_.data(), layout_.fluid(), scheme_.eos, scheme_.gravity);
+  // Per home tile as a decomposition adds them (the ranks' sum when cut); outside a step
+  // each particle's home tile is that of its cell now (a cut run's home_tiles_now).
+  const std::vector<std::int32_t> tiles_now =
+      exchange_ || in_step_ ? std::vector<std::int32_t>{} : tiles_of_cells_now();
+  const std::int32_t* home = tiles_now.empty() ? home_tile_.data() : tiles_now.data();
+  row.energies = energies_from(sum_tiles(
+      energy_partials(y, mass_.data(), layout_.fluid(), scheme_.eos, scheme_.gravity, home,
+                      exchange_ ? &exchange_->tiles() : nullptr, grid_.tile_count()),
+      3));
   row.powers = p;
   row.Q_V = y[Integral::Q_V];
   row.Q_delta = y[Integral::Q_delta];
@@ -225,8 +230,7 @@ void Simulation::settle_outside_step() {
 }
 
 LedgerRow Simulation::current_row() {
-  // One process sums a row's energies outside a step in particle order, a cut run by tile.
-  refuse_cut("current_row");
+  settle_outside_step();
   sample_this_step_ = true;
   evaluate(t_, y_, rk_.spare(y_.size()), 0);
   sample_this_step_ = false;
@@ -285,21 +289,51 @@ std::vector<ProbeValues> Simulation::probe(const std::vector<Vec>& points) {
 std::vector<SurfaceStress> Simulation::surface_stress(std::size_t solid,
                                                       const std::vector<SurfaceStation>& stations,
                                                       const std::vector<double>& lengths) const {
-  refuse_cut("surface_stress");
-  const StateView<const double> y = state();
+  const StateView<const double> y =
+      local_ ? StateView<const double>(local_->layout, local_->state.data()) : state();
   const MlsFields f{{fields_.position[0].data(), fields_.position[1].data()}, // wrapped
                     {y.u[0], y.u[1]},
                     fields_.pressure.data(),
                     fields_.volume.data()};
-  std::vector<Vec> points;
-  for (const SurfaceStation& s : stations)
+  // A cut run: each value from the rank that owns the cell of the point it is read at
+  // (the station's inner point, the ghost), whose halo holds the fluid it reads.
+  auto owned = [&](const Vec& x) {
+    return !exchange_ || exchange_->own_cells()[static_cast<std::size_t>(grid_.cell_of(
+                             Vec(case_.domain.wrap(0, x[0]), case_.domain.wrap(1, x[1]))))];
+  };
+  std::vector<char> computed;
+  std::vector<Vec> ghost_points;
+  for (std::size_t j = 0; j < ghosts_.size() && exchange_; ++j) {
+    ghost_points.emplace_back(ghosts_.position[0][j], ghosts_.position[1][j]);
+    computed.push_back(owned(ghost_points.back()));
+  }
+  std::vector<Vec> ghost_force =
+      ghost_viscous_forces(scheme_, grid_, y, fields_, ghosts_, ghost_sight_planes_,
+                           static_cast<std::int32_t>(solid), exchange_ ? &computed : nullptr);
+  std::vector<double> pressure(stations.size());
+  std::vector<Vec> inner, points;
+  for (const SurfaceStation& s : stations) {
+    inner.push_back(s.x + scheme_.kernel.h() * s.normal);
     points.push_back(s.x);
+    pressure[points.size() - 1] =
+        owned(inner.back()) ? surface_pressure(s, scheme_.kernel, grid_, f) : 0.0;
+  }
+  if (exchange_) {
+    std::vector<double> forces(dim * ghost_force.size());
+    for (std::size_t j = 0; j < ghost_force.size(); ++j)
+      for (int a = 0; a < dim; ++a)
+        forces[dim * j + a] = ghost_force[j][a];
+    exchange_->share_point_values(ghost_points, dim, forces);
+    for (std::size_t j = 0; j < ghost_force.size(); ++j)
+      ghost_force[j] = Vec(forces[dim * j], forces[dim * j + 1]);
+    exchange_->share_point_values(inner, 1, pressure);
+  }
   const std::vector<Vec> traction =
-      viscous_traction(scheme_, grid_, y, fields_, ghosts_, ghost_sight_planes_,
-                       static_cast<std::int32_t>(solid), points, lengths);
+      spread_onto_stations(case_.domain, scheme_.kernel, ghosts_, static_cast<std::int32_t>(solid),
+                           ghost_force, points, lengths);
   std::vector<SurfaceStress> values(stations.size());
   for (std::size_t k = 0; k < stations.size(); ++k) {
-    values[k].pressure = surface_pressure(stations[k], scheme_.kernel, grid_, f);
+    values[k].pressure = pressure[k];
     const Vec& n = stations[k].normal;
     values[k].shear = traction[k].dot(Vec(-n[1], n[0]));
   }

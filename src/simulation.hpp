@@ -71,13 +71,14 @@ public:
   // solids: the bodies with their motion, then the walls (geometry/ lays out ghosts).
   // The trackers of c.trackers are seeded here (seed_trackers).
   // With `exchange` (stage_exchange.hpp), `particles` are this rank's own of a run cut
-  // among ranks, advanced as one process would. Probes then answer every point, as one
-  // process does; output_fields() holds the values of the rank's points (its own and its
-  // halo's, fluid_fields() too); current_row and the surface stresses are refused (they
-  // read one process's fluid: gather a snapshot to one process for them, decomposition/
-  // gathered_snapshot.hpp); snapshots and restores hold this rank's particles,
-  // particles_inside_bodies counts this rank's only, and ghosts() holds current fields
-  // only where this rank's particles see them.
+  // among ranks, advanced as one process would. Probes, current_row and the surface
+  // stresses then answer as one process does (each value read by the rank that owns the
+  // cell it is read in; collective calls); output_fields() holds the values of the rank's
+  // points (its own and its halo's, fluid_fields() too; point_of says where an own
+  // particle is among them); snapshots and restores hold this rank's particles (gather
+  // them to one process with decomposition/gathered_snapshot.hpp), particles_inside_bodies
+  // counts this rank's only, and ghosts() holds current fields only where this rank's
+  // particles see them (everywhere on the first rank after collect_ghosts).
   Simulation(const Case& c, FluidParticles particles, std::vector<Solid> solids = {},
              std::shared_ptr<StageExchange> exchange = nullptr);
 
@@ -157,6 +158,17 @@ public:
                                             const std::vector<SurfaceStation>& stations,
                                             const std::vector<double>& lengths) const;
   const FluidFields& fluid_fields() const { return fields_; }
+  // Where own particle i is among the points of the last evaluation, whose values
+  // fluid_fields() and output_fields() hold: i itself in one process.
+  std::size_t point_of(std::size_t i) const {
+    return local_ ? static_cast<std::size_t>(local_->own[i]) : i;
+  }
+  // A cut run, after output_fields(): every ghost's fields on the first rank too, for its
+  // frames. Collective; nothing in one process.
+  void collect_ghosts() {
+    if (exchange_)
+      exchange_->collect_ghosts(ghosts_);
+  }
 
   // Bytes held by the simulation's particle arrays (state, RK4 buffers, fields, grid).
   std::size_t memory_bytes() const;
@@ -234,6 +246,8 @@ private:
   // A cut run outside a step: each particle's home tile is that of its cell now, as one
   // process sums an evaluation outside a step.
   void home_tiles_now();
+  // The tile of each particle's cell now.
+  std::vector<std::int32_t> tiles_of_cells_now() const;
   // A cut run about to be evaluated outside a step: its particles to the owners of their
   // cells now (their order, one process's, kept), and their home tiles those cells'.
   void settle_outside_step();

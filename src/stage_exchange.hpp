@@ -49,6 +49,9 @@ public:
   // ranks that extended them (the others' go stale, unread), and the fallback counts
   // summed over the ranks.
   virtual ExtensionCounts share_ghosts(GhostParticles& ghosts, const ExtensionCounts& mine) = 0;
+  // For the frames: every ghost's extended fields of the last extension on the first
+  // rank, from the ranks that extended them. Collective.
+  virtual void collect_ghosts(GhostParticles& ghosts) = 0;
   // After a pass over the points: the halo points' values of these arrays (one value a
   // point of the last gather), from their owners, whose sums saw all their neighbours
   // (the density gradient and shift velocity between the passes, the vorticity).

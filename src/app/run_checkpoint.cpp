@@ -80,8 +80,7 @@ std::filesystem::path checkpoint_path(const std::filesystem::path& out, long ste
 }
 
 void write_run_checkpoint(const std::filesystem::path& path, const std::string& case_toml,
-                          const Simulation& sim, const RunRecord& run) {
-  const SimulationSnapshot s = sim.snapshot();
+                          const SimulationSnapshot& s, std::size_t trackers, const RunRecord& run) {
   io::CheckpointRecord r;
   r.case_toml = case_toml;
   r.texts["deltasph_version"] = version;
@@ -90,7 +89,7 @@ void write_run_checkpoint(const std::filesystem::path& path, const std::string& 
   r.arrays["state"] = s.state;
   r.arrays["mass"] = s.mass;
   r.integers["fluid_particles"] = static_cast<std::int64_t>(s.mass.size());
-  r.integers["trackers"] = static_cast<std::int64_t>(sim.tracker_count());
+  r.integers["trackers"] = static_cast<std::int64_t>(trackers);
   r.scalars["E_K0"] = s.initial.E_K;
   r.scalars["E_P0"] = s.initial.E_P;
   r.scalars["E_C0"] = s.initial.E_C;

@@ -42,9 +42,10 @@ struct RunCheckpoint {
 // DIR/checkpoints/checkpoint_<step, 6 digits or more>.h5
 std::filesystem::path checkpoint_path(const std::filesystem::path& out, long step);
 
-// Written whole or not at all (temporary name, then renamed).
+// A snapshot of one process's simulation (with `trackers` trackers in its state), written
+// whole or not at all (temporary name, then renamed).
 void write_run_checkpoint(const std::filesystem::path& path, const std::string& case_toml,
-                          const Simulation& sim, const RunRecord& run);
+                          const SimulationSnapshot& s, std::size_t trackers, const RunRecord& run);
 
 // Throws dsph::InputError naming the file when it is missing, damaged, truncated or
 // not a deltasph checkpoint. The intervals of the run record carry only their positions

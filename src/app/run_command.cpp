@@ -253,15 +253,30 @@ RunOutcome run_case(const io::LoadedCase& loaded, const std::filesystem::path& o
     if (!vtu && !png)
       return;
     PhaseClock clock;
-    run->with_whole([&](Simulation& whole) {
-      const io::ParticleFrame frame = particle_frame(whole);
-      io::OutlineFrame outlines = outline_frame(whole);
-      const std::vector<SurfaceTable> surfaces = surface_tables(whole);
+    // Collective when cut: the frame, the body surfaces, and the whole frame for the
+    // pictures or for one process's file. A cut run's frame is a .pvtu of one piece a
+    // rank (its own fluid; the first's with every ghost), written by each.
+    const io::ParticleFrame part = run->frame_part();
+    if (vtu && run->cut())
+      io::write_vtu(
+          part, io::VtkSeries::piece_path(out, "particles", record.particle_frames, rank_index())
+                    .string());
+    const io::ParticleFrame frame =
+        png || (vtu && !run->cut()) ? run->whole_frame(part) : io::ParticleFrame{};
+    io::OutlineFrame outlines = outline_frame(sim);
+    const std::vector<SurfaceTable> surfaces = surface_tables(sim);
+    if (vtu) {
+      run->wait_for_ranks(); // every piece on disk before the .pvtu lists it
+      ++record.particle_frames;
+    }
+    if (writer) {
       add_surface_distributions(surfaces, outlines);
-      const io::TrackerFrame tracker_points = tracker_frame(whole);
+      const io::TrackerFrame tracker_points = tracker_frame(sim);
       if (vtu) {
-        files->particles.write(frame);
-        record.particle_frames = files->particles.frames();
+        if (run->cut())
+          files->particles.write_pieces(part.time, rank_count());
+        else
+          files->particles.write(frame);
         if (files->body) {
           write_surface_csv(surfaces, out, files->body->frames());
           files->body->write(outlines);
@@ -274,13 +289,13 @@ RunOutcome run_case(const io::LoadedCase& loaded, const std::filesystem::path& o
         summary.output_times.frames_s += clock.lap();
       }
       if (png) {
-        draw_pictures(c, frame, outlines, whole.fluid_count(), &tracker_points, out / "png",
+        draw_pictures(c, frame, outlines, run->fluid_count(), &tracker_points, out / "png",
                       record.pictures);
         if (!surfaces.empty())
           draw_surface_plot(c, surfaces, out / "png", record.pictures);
         summary.output_times.pictures_s += clock.lap();
       }
-    });
+    }
     if (vtu)
       record.vtu.done(t);
     if (png) {
@@ -298,21 +313,21 @@ RunOutcome run_case(const io::LoadedCase& loaded, const std::filesystem::path& o
     PhaseClock clock;
     record.checkpoint.done(sim.time());
     last_checkpoint = checkpoint_path(out, sim.step_index());
-    run->with_whole([&](Simulation& whole) {
+    const SimulationSnapshot whole = run->snapshot(); // collective when cut
+    if (writer) {
       files->ledger_csv.flush();
       files->forces_csv.flush();
       write_probes();
-      write_run_checkpoint(last_checkpoint, loaded.resolved_toml, whole, record);
-    });
+      write_run_checkpoint(last_checkpoint, loaded.resolved_toml, whole, sim.tracker_count(),
+                           record);
+    }
     summary.output_times.checkpoints_s += clock.lap();
   };
-  // known: the row is this process's (the last row of a cut run is the first rank's alone).
-  auto record_row = [&](const LedgerRow& row, bool known) {
+  // Every rank of a cut run has the row.
+  auto record_row = [&](const LedgerRow& row) {
     PhaseClock clock;
     const Simulation::Penetration inside =
         run->particles_inside_bodies(kGrazingDepth * c.resolution.dx);
-    if (!known)
-      return;
     const std::vector<double> values = ledger_values(row);
     record.ledger.rows.push_back(values);
     record.forces.rows.push_back(force_values(sim, row));
@@ -338,7 +353,7 @@ RunOutcome run_case(const io::LoadedCase& loaded, const std::filesystem::path& o
       sample_probes(sample, false); // at the state the ledger row is of
       sim.step(sample);
       if (sample)
-        record_row(sim.sampled_row(), true);
+        record_row(sim.sampled_row());
       if (sim.step_index() < ts.steps) {
         write_outputs(false);
         if (record.checkpoint.due(sim.time()))
@@ -358,12 +373,9 @@ RunOutcome run_case(const io::LoadedCase& loaded, const std::filesystem::path& o
       summary.message = "stopped by a signal; checkpoint " + last_checkpoint.string();
       status = 128 + signal;
     } else {
-      LedgerRow last;
-      run->with_whole([&](Simulation& whole) {
-        last = whole.current_row();
-        summary.final_relative_balance_residual = relative_balance(last, whole.initial_energies());
-      });
-      record_row(last, writer);
+      const LedgerRow last = sim.current_row(); // collective when cut
+      summary.final_relative_balance_residual = relative_balance(last, sim.initial_energies());
+      record_row(last);
       sample_probes(true, true);
       write_outputs(true);
       if (record.checkpoint.due_at_end(sim.time()))
@@ -402,11 +414,12 @@ RunOutcome run_case(const io::LoadedCase& loaded, const std::filesystem::path& o
   const long steps_here = sim.step_index() - std::max(0L, summary.restarted_from_step);
   summary.particle_stage_updates_per_s =
       summary.wall_time_s > 0 ? 4.0 * run->fluid_count() * steps_here / summary.wall_time_s : 0.0;
-  const Simulation& whole = run->whole(); // its counters: those of one process's run
-  summary.max_relative_identity_residual = whole.max_relative_identity_residual();
-  summary.max_relative_eq17_residual = whole.max_relative_eq17_residual();
-  summary.shepard_fallbacks = whole.extension_counts().shepard;
-  summary.mirror_nodes_without_fluid = whole.extension_counts().empty;
+  // A cut run's counters are one process's on every rank (the fallbacks summed over the
+  // ranks, the residuals of the summed powers).
+  summary.max_relative_identity_residual = sim.max_relative_identity_residual();
+  summary.max_relative_eq17_residual = sim.max_relative_eq17_residual();
+  summary.shepard_fallbacks = sim.extension_counts().shepard;
+  summary.mirror_nodes_without_fluid = sim.extension_counts().empty;
   summary.particles_inside_bodies = record.particles_inside_bodies;
   summary.max_penetration_dx = record.max_penetration_dx;
   summary.largest_grazing = record.largest_grazing;

@@ -1,6 +1,8 @@
 // A run in one process, or cut among MPI ranks with one process's copy on the first.
 #include "run_simulation.hpp"
 
+#include "output_frames.hpp"
+
 #if DELTASPH_MPI
 #include "decomposition/distributed_fluid.hpp"
 #include "decomposition/gathered_snapshot.hpp"
@@ -39,30 +41,15 @@ bool first_rank() {
   return !session || decomposition::world_rank() == 0;
 }
 
+int rank_index() {
+  return session ? decomposition::world_rank() : 0;
+}
+
 void abort_ranks(int status) {
   if (session && decomposition::world_size() > 1)
     decomposition::abort_all(status);
   std::exit(status);
 }
-
-namespace {
-
-// The counters of a snapshot that evaluations move, as doubles (all below 2^53).
-std::vector<double> counters(const SimulationSnapshot& s) {
-  return {static_cast<double>(s.extension_counts.shepard),
-          static_cast<double>(s.extension_counts.empty), s.max_identity_residual,
-          s.max_eq17_residual, static_cast<double>(s.stages_evaluated)};
-}
-
-void set_counters(SimulationSnapshot& s, const std::vector<double>& v) {
-  s.extension_counts.shepard = static_cast<long>(v[0]);
-  s.extension_counts.empty = static_cast<long>(v[1]);
-  s.max_identity_residual = v[2];
-  s.max_eq17_residual = v[3];
-  s.stages_evaluated = static_cast<long>(v[4]);
-}
-
-} // namespace
 
 RunSimulation::RunSimulation(const Case& c, FluidParticles all, const std::vector<Solid>& solids,
                              const SimulationSnapshot* restart) {
@@ -74,7 +61,6 @@ RunSimulation::RunSimulation(const Case& c, FluidParticles all, const std::vecto
     stepper_ = std::make_unique<Simulation>(c, std::move(all), solids);
     if (restart)
       stepper_->restore(*restart);
-    whole_ = stepper_.get();
     return;
   }
   // A restart is cut where its particles are now; the keys start from its order.
@@ -84,35 +70,45 @@ RunSimulation::RunSimulation(const Case& c, FluidParticles all, const std::vecto
   if (restart)
     stepper_->restore(
         decomposition::own_part(*restart, stepper_->tracker_count(), cut_->own_ids()));
-  if (first_rank()) {
-    copy_ = std::make_unique<Simulation>(c, start, solids);
-    if (restart)
-      copy_->restore(*restart);
-    whole_ = copy_.get();
-  }
 }
 
 RunSimulation::~RunSimulation() = default;
 
-void RunSimulation::gather() {
-  if (!cut_)
-    return;
-  const SimulationSnapshot whole = decomposition::gather_snapshot(
-      stepper_->snapshot(), stepper_->tracker_count(), cut_->own_keys());
-  if (copy_)
-    copy_->restore(whole);
+io::ParticleFrame RunSimulation::frame_part() {
+  io::ParticleFrame part = app::particle_frame(*stepper_);
+  if (!cut_ || first_rank())
+    return part;
+  io::ParticleFrame fluid; // the ghosts go with the first rank's part
+  fluid.time = part.time;
+  append_frame_rows(frame_rows(part, 0, stepper_->fluid_count()), fluid);
+  return fluid;
 }
 
-void RunSimulation::settle() {
+io::ParticleFrame RunSimulation::whole_frame(const io::ParticleFrame& own) const {
   if (!cut_)
-    return;
-  std::vector<double> values;
-  if (copy_)
-    values = counters(copy_->snapshot());
-  decomposition::broadcast_from_first(values);
-  SimulationSnapshot own = stepper_->snapshot();
-  set_counters(own, values);
-  stepper_->restore(own);
+    return own;
+  const std::size_t n = stepper_->fluid_count();
+  const std::vector<double> fluid =
+      decomposition::gather_in_key_order(frame_rows(own, 0, n), frame_row_width, cut_->own_keys());
+  if (!first_rank())
+    return {};
+  io::ParticleFrame whole;
+  whole.time = own.time;
+  append_frame_rows(fluid, whole);
+  append_frame_rows(frame_rows(own, n, own.x.size() - n), whole); // the ghosts
+  return whole;
+}
+
+void RunSimulation::wait_for_ranks() const {
+  if (cut_)
+    decomposition::max_over_ranks(0);
+}
+
+SimulationSnapshot RunSimulation::snapshot() const {
+  if (!cut_)
+    return stepper_->snapshot();
+  return decomposition::gather_snapshot(stepper_->snapshot(), stepper_->tracker_count(),
+                                        cut_->own_keys());
 }
 
 Simulation::Penetration RunSimulation::particles_inside_bodies(double grazing_depth) const {
@@ -181,6 +177,9 @@ int rank_count() {
 bool first_rank() {
   return true;
 }
+int rank_index() {
+  return 0;
+}
 void abort_ranks(int status) {
   std::exit(status);
 }
@@ -189,13 +188,20 @@ RunSimulation::RunSimulation(const Case& c, FluidParticles all, const std::vecto
                              const SimulationSnapshot* restart)
     : fluid_count_(all.size()) {
   stepper_ = std::make_unique<Simulation>(c, std::move(all), solids);
-  whole_ = stepper_.get();
   if (restart)
     stepper_->restore(*restart);
 }
 RunSimulation::~RunSimulation() = default;
-void RunSimulation::gather() {}
-void RunSimulation::settle() {}
+io::ParticleFrame RunSimulation::frame_part() {
+  return app::particle_frame(*stepper_);
+}
+io::ParticleFrame RunSimulation::whole_frame(const io::ParticleFrame& part) const {
+  return part;
+}
+void RunSimulation::wait_for_ranks() const {}
+SimulationSnapshot RunSimulation::snapshot() const {
+  return stepper_->snapshot();
+}
 Simulation::Penetration RunSimulation::particles_inside_bodies(double grazing_depth) const {
   return stepper_->particles_inside_bodies(grazing_depth);
 }

@@ -1,13 +1,14 @@
 // The simulation of a run as this process holds it. One process: the Simulation itself.
 // Under mpirun with more than one rank: this rank's part of a run cut among the ranks
-// (decomposition/), which steps and reads the probes, and on rank 0 one process's copy of
-// it, restored from the ranks' gathered state whenever an output reads the whole fluid
-// (frames, body surfaces, checkpoints, the last row), so that every file is the one
-// process's. Rank 0 writes every file and prints; the others step beside it.
+// (decomposition/), which steps, reads the probes, the body surfaces and its own
+// particles' frame fields, and whose particles are gathered to rank 0 in one process's
+// order for the frames and checkpoints, so that every file is the one process's. Rank 0
+// writes every file and prints; the others step beside it.
 #pragma once
 
 #include "case.hpp"
 #include "initial_conditions.hpp"
+#include "particle_output.hpp"
 #include "simulation.hpp"
 #include "solid.hpp"
 
@@ -33,6 +34,7 @@ public:
 // that writes and prints.
 int rank_count();
 bool first_rank();
+int rank_index(); // 0 for the first rank and for one process
 // Ends every rank of the job with this status (an error that only some ranks met: the
 // others would wait for them in the next exchange). In one process, std::exit.
 [[noreturn]] void abort_ranks(int status);
@@ -50,18 +52,20 @@ public:
   Simulation& stepper() { return *stepper_; }
   const Simulation& stepper() const { return *stepper_; }
   bool cut() const { return cut_ != nullptr; }
-  // Calls f with one process's simulation at the current state, on the first rank only;
-  // what it evaluates counts in the run's counters (extension fallbacks, residuals,
-  // stages) as it does in one process. Collective when cut.
-  template <class F> void with_whole(F&& f) {
-    gather();
-    if (whole_)
-      f(*whole_);
-    settle();
-  }
-  // The whole run's simulation as the last with_whole left it, on the first rank (the
-  // counters the summary reports); the stepper itself in one process.
-  const Simulation& whole() const { return *whole_; }
+  // The particle frame at the current state as this process holds it (particle_frame in
+  // output_frames.hpp): every particle in one process; a cut run's own fluid, then every
+  // ghost (with their fields on the first rank). Collective when cut.
+  io::ParticleFrame frame_part();
+  // The whole frame from every rank's part, on the first rank: every rank's fluid in one
+  // process's order, then the ghosts; empty elsewhere; `part` in one process. Collective
+  // when cut.
+  io::ParticleFrame whole_frame(const io::ParticleFrame& part) const;
+  // Returns once every rank has called it (what each wrote before is on disk); nothing in
+  // one process.
+  void wait_for_ranks() const;
+  // The whole run's snapshot at the current state, one process's, on the first rank;
+  // this rank's own elsewhere. Collective when cut.
+  SimulationSnapshot snapshot() const;
   std::size_t fluid_count() const { return fluid_count_; } // of every rank
   // Fluid inside the bodies, over every rank (on the first; the rank's own elsewhere).
   // Collective when cut.
@@ -79,12 +83,7 @@ public:
 private:
   std::shared_ptr<decomposition::DistributedFluid> cut_;
   std::unique_ptr<Simulation> stepper_;
-  std::unique_ptr<Simulation> copy_; // the first rank's one-process copy of a cut run
-  Simulation* whole_ = nullptr;      // copy_, or the stepper in one process; null elsewhere
   std::size_t fluid_count_ = 0;
-
-  void gather();
-  void settle();
 };
 
 } // namespace dsph::app

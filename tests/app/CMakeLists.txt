@@ -180,7 +180,8 @@ add_test(NAME "app: a run at --threads 1 and --threads 2 writes the same files b
 # checkpoint, bad input (exit 1) and a divergence (exit 2).
 if(TARGET deltasph_decomposition)
   add_test(NAME "app: mpirun -np 2 and 3 write one process's files byte for byte"
-           COMMAND bash ${here}/ranks.sh ${app} ${cases} ${work}/ranks ${MPIEXEC_EXECUTABLE})
+           COMMAND bash ${here}/ranks.sh ${app} ${cases} ${work}/ranks ${MPIEXEC_EXECUTABLE}
+                   $<TARGET_FILE:vtu_rows>)
   set_tests_properties("app: mpirun -np 2 and 3 write one process's files byte for byte"
                        PROPERTIES PROCESSORS 2 TIMEOUT 900)
 endif()

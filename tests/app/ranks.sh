@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # `mpirun -np R deltasph run`: a run cut among 2 and 3 ranks (one thread a rank) writes
-# the files of one process byte for byte: ledger.csv, forces.csv, probes.csv, every .vtu
-# frame and .pvd series, every PNG picture, surface/*.csv, ledger.h5, probes.h5 and the
-# checkpoints (as h5dump prints them: the files' own headers differ) and summary.json's
-# figures. Cases: the paper's cylinder in its walled tank (ghosts of the body and the
+# the files of one process byte for byte: ledger.csv, forces.csv, probes.csv, the body
+# and tracker .vtu frames and .pvd series, every PNG picture, surface/*.csv, ledger.h5,
+# probes.h5 and the checkpoints (as h5dump prints them: the files' own headers differ)
+# and summary.json's figures; its particle frames are .pvtu files of one piece a rank,
+# which VTK's reader joins into one process's particles, every array's value bit for bit
+# (vtu_rows), at one process's times in particles.pvd. Cases: the paper's cylinder in its walled tank (ghosts of the body and the
 # walls, probes, trackers) at D/dx = 10 to tU/D = 1, the Taylor-Green box periodic in x
 # and y, and the ellipse (a body with curvature from 2 to 0.5 of the cylinder's). A
 # checkpoint written on 3 ranks restarts on 2 to the same files; SIGTERM to mpirun stops
@@ -11,7 +13,7 @@
 # exits 1 with one message; a divergence exits 2 on every rank with one process's step
 # and checkpoint; a rank killed makes mpirun fail, not hang; `mpirun deltasph
 # convergence` writes the one-process study.
-# Usage: ranks.sh DELTASPH CASES_DIR WORK_DIR MPIEXEC
+# Usage: ranks.sh DELTASPH CASES_DIR WORK_DIR MPIEXEC VTU_ROWS
 # shellcheck source=common.sh
 source "$(dirname "$0")/common.sh" "$@"
 # shellcheck source=run_files.sh
@@ -21,6 +23,7 @@ pid= # a run in the background, stopped if the test fails before it ends
 trap 'test -z "$pid" || kill "$pid" 2>/dev/null || true' EXIT
 cases=$case
 mpiexec=$4
+vtu_rows=$5
 export OMP_NUM_THREADS=1
 ranks() { # R ARGS...: deltasph on R ranks
   local r=$1
@@ -30,15 +33,26 @@ ranks() { # R ARGS...: deltasph on R ranks
 
 # Every file of run A in run B, the same; skip: a regular expression of paths left out.
 same_files() {
-  local a=$1 b=$2 skip=${3:-^$} f n=0
+  local a=$1 b=$2 skip=${3:-^$} f g n=0
   while IFS= read -r f; do
     [[ $f =~ $skip ]] && continue
-    test -f "$b/$f" || fail "$b/$f is missing"
+    g=$f # a cut run's particle frame: its .pvtu
+    [[ $f == particles/*.vtu && -f $b/${f%.vtu}.pvtu ]] && g=${f%.vtu}.pvtu
+    test -f "$b/$g" || fail "$b/$g is missing"
     case $f in
     summary.json)
       summary_figures "$a/$f" >"$work/a.summary" || fail "$(cat "$work/a.summary")"
       summary_figures "$b/$f" >"$work/b.summary" || fail "$(cat "$work/b.summary")"
       diff "$work/a.summary" "$work/b.summary" || fail "summary.json's figures differ: $a, $b"
+      ;;
+    particles/*.vtu) # one process's frame, or the ranks' pieces of it
+      "$vtu_rows" "$a/$f" >"$work/a.rows" || fail "vtu_rows $a/$f"
+      "$vtu_rows" "$b/$g" >"$work/b.rows" || fail "vtu_rows $b/$g"
+      test "$(wc -l <"$work/a.rows")" -gt 1 || fail "$a/$f holds no particle"
+      cmp -s "$work/a.rows" "$work/b.rows" || fail "$g of $b does not hold $f of $a"
+      ;;
+    particles.pvd) # the same times, .pvtu files for .vtu
+      sed 's/\.pvtu"/.vtu"/' "$b/$f" | cmp -s "$a/$f" - || fail "$f differs between $a and $b"
       ;;
     *.h5) # the dump less its first line, which names the file
       h5dump "$a/$f" | tail -n +2 >"$work/a.dump" || fail "h5dump $a/$f"

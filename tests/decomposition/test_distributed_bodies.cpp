@@ -66,8 +66,6 @@ TEST_CASE("A moving body in a walled tank cut among the ranks is bitwise one pro
     for (std::size_t k = 0; k < one.tracker_count(); ++k)
       trackers_differ += one.state().tracker[a][k] != mine.state().tracker[a][k];
   CHECK(sum_over_ranks(trackers_differ) == 0);
-  // What reads one process's fluid is refused, not answered wrong.
-  CHECK_THROWS_AS(mine.current_row(), std::logic_error);
   // Probes on a line across the tank and around the body: each read by the owner of its
   // cell, from its own and its halo's particles (their vorticity from their owners),
   // outside a step once the particles have gone to the owners of their cells now.
@@ -84,6 +82,23 @@ TEST_CASE("A moving body in a walled tank cut among the ranks is bitwise one pro
   }
   CHECK(finite > 150);
   CHECK(probes_differ == 0);
+  // A row outside a step (the run's last): its energies per tile of the cells now, its
+  // powers from the ranks' partials.
+  CHECK(ledger_values(mine.current_row()) == ledger_values(one.current_row()));
+  // The body's surface: each node's pressure read by the owner of the cell it is read in,
+  // each ghost's viscous force by the owner of the ghost's cell, spread on every rank.
+  const Simulation::BodySurface surface = mine.body_surface(0),
+                                expected_surface = one.body_surface(0);
+  REQUIRE(surface.stress.size() == expected_surface.stress.size());
+  long stresses_differ = 0, sheared = 0;
+  for (std::size_t k = 0; k < surface.stress.size(); ++k) {
+    const SurfaceStress &a = surface.stress[k], &b = expected_surface.stress[k];
+    sheared += std::isfinite(b.shear) && b.shear != 0.0;
+    for (const auto& [x, y] : {std::pair{a.pressure, b.pressure}, {a.shear, b.shear}})
+      stresses_differ += !(x == y || (std::isnan(x) && std::isnan(y)));
+  }
+  CHECK(sheared > 20);
+  CHECK(stresses_differ == 0);
   const auto cut_states = test::particle_states(mine, true);
   if (world_rank() == 0)
     CHECK(cut_states == test::particle_states(one, false));

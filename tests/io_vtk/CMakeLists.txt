@@ -7,3 +7,7 @@ add_executable(io_vtk_tests test_particle_output.cpp) # defines CATCH_CONFIG_MAI
 target_link_libraries(io_vtk_tests PRIVATE
   deltasph_io Catch2::Catch2 VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 catch_discover_tests(io_vtk_tests TEST_PREFIX "io: ")
+
+# The end-to-end tests' comparison of particle frames whatever their pieces (tests/app).
+add_executable(vtu_rows vtu_rows.cpp)
+target_link_libraries(vtu_rows PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
