@@ -376,6 +376,16 @@ void DistributedFluid::share_tracker_velocities(const PerAxis<const double*>& x,
 
 void DistributedFluid::share_point_values(const std::vector<Vec>& points, std::size_t width,
                                           std::vector<double>& values) {
+  send_point_values(points, width, values, true);
+}
+
+void DistributedFluid::collect_point_values(const std::vector<Vec>& points, std::size_t width,
+                                            std::vector<double>& values) {
+  send_point_values(points, width, values, false);
+}
+
+void DistributedFluid::send_point_values(const std::vector<Vec>& points, std::size_t width,
+                                         std::vector<double>& values, bool to_all) {
   const ScopeTimer timer(exchange_s_);
   const int rank = world_rank();
   std::vector<double> rows; // index, then the values, of each point in this rank's cells
@@ -387,7 +397,7 @@ void DistributedFluid::share_point_values(const std::vector<Vec>& points, std::s
     }
   std::vector<std::vector<double>> outgoing(static_cast<std::size_t>(world_size()));
   for (int r = 0; r < world_size(); ++r)
-    if (r != rank)
+    if (r != rank && (to_all || r == 0))
       outgoing[r] = rows;
   const std::vector<double> received = exchange_rows(outgoing, width + 1);
   for (std::size_t at = 0; at < received.size(); at += width + 1) {

@@ -69,12 +69,17 @@ public:
                                 const PerAxis<double*>& velocity) override;
   void share_point_values(const std::vector<Vec>& points, std::size_t width,
                           std::vector<double>& values) override;
+  void collect_point_values(const std::vector<Vec>& points, std::size_t width,
+                            std::vector<double>& values) override;
   std::vector<double> sum(const std::vector<double>& partials, std::size_t slots) override;
   const std::vector<int>& tiles() const override { return tiles_; }
   const std::vector<char>& own_cells() const override { return own_cells_; }
   std::string first_divergence(const std::string& mine) override { return first_message(mine); }
 
 private:
+  // The values of the points in this rank's cells to `to_all` ranks or to the first.
+  void send_point_values(const std::vector<Vec>& points, std::size_t width,
+                         std::vector<double>& values, bool to_all);
   // At a migration: the tiles cut again if `rebalancing_` says so (collective).
   void rebalance(const StateLayout& layout, const std::vector<double>& y);
   // tiles_ and own_cells_ of the partition.

@@ -256,20 +256,26 @@ const OutputFields& Simulation::output_fields() {
 }
 
 std::vector<ProbeValues> Simulation::probe(const std::vector<Vec>& points) {
-  const OutputFields& out = output_fields();
+  output_fields();
+  return interpolate(points, Readers::every_rank);
+}
+
+std::vector<ProbeValues> Simulation::interpolate(const std::vector<Vec>& points, Readers readers) {
   const StateView<const double> y =
       local_ ? StateView<const double>(local_->layout, local_->state.data()) : state();
   const ProbeFields f{{fields_.position[0].data(), fields_.position[1].data()}, // wrapped
                       {y.u[0], y.u[1]},
                       fields_.pressure.data(),
                       fields_.volume.data(),
-                      out.vorticity.data()};
+                      output_.vorticity.data()};
   std::vector<ProbeValues> values(points.size());
-  for (std::size_t k = 0; k < points.size(); ++k) // a cut run: the points of its own cells
-    if (!exchange_ ||
-        exchange_->own_cells()[static_cast<std::size_t>(grid_.cell_of(
-            Vec(case_.domain.wrap(0, points[k][0]), case_.domain.wrap(1, points[k][1]))))])
-      values[k] = shepard_probe(points[k], scheme_.kernel, grid_, f);
+  // A cut run: the points of its own cells, each independent of the others.
+  parallel_for(static_cast<std::ptrdiff_t>(points.size()), [&](std::ptrdiff_t k) {
+    const Vec& x = points[static_cast<std::size_t>(k)];
+    if (!exchange_ || exchange_->own_cells()[static_cast<std::size_t>(grid_.cell_of(
+                          Vec(case_.domain.wrap(0, x[0]), case_.domain.wrap(1, x[1]))))])
+      values[static_cast<std::size_t>(k)] = shepard_probe(x, scheme_.kernel, grid_, f);
+  });
   if (exchange_) { // and the others' from their owners
     constexpr std::size_t width = 4;
     std::vector<double> rows(width * points.size());
@@ -278,7 +284,10 @@ std::vector<ProbeValues> Simulation::probe(const std::vector<Vec>& points) {
       std::copy_n(std::array<double, width>{v.u, v.v, v.p, v.omega}.data(), width,
                   rows.data() + width * k);
     }
-    exchange_->share_point_values(points, width, rows);
+    if (readers == Readers::every_rank)
+      exchange_->share_point_values(points, width, rows);
+    else
+      exchange_->collect_point_values(points, width, rows);
     for (std::size_t k = 0; k < points.size(); ++k)
       values[k] = ProbeValues{rows[width * k], rows[width * k + 1], rows[width * k + 2],
                               rows[width * k + 3]};

@@ -143,6 +143,11 @@ public:
   // The flow at the points (probes.hpp) at the current state: u, v, p and the vorticity
   // by Shepard interpolation over the fluid, after output_fields().
   std::vector<ProbeValues> probe(const std::vector<Vec>& points);
+  // The same at the state of the last output_fields() call, without evaluating again; a
+  // cut run's values reach every rank, or only the first (many points: a picture's
+  // pixels), where the others' are left as they are. Collective when cut.
+  enum class Readers { every_rank, first_rank };
+  std::vector<ProbeValues> interpolate(const std::vector<Vec>& points, Readers readers);
   // A body's nodes now (world coordinates, normals into the fluid) with the pressure
   // (surface_stress.hpp) and the viscous traction of the ghosts (ghost_traction.hpp) at
   // each, at the state of the last output_fields() call. solid: its index in solids().

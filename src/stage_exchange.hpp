@@ -68,6 +68,9 @@ public:
   // it; the others' are replaced.
   virtual void share_point_values(const std::vector<Vec>& points, std::size_t width,
                                   std::vector<double>& values) = 0;
+  // The same to the first rank only (the others' values stay as they are).
+  virtual void collect_point_values(const std::vector<Vec>& points, std::size_t width,
+                                    std::vector<double>& values) = 0;
   // The partials of this rank's tiles (in the order of tiles()) summed with every
   // rank's in tile order.
   virtual std::vector<double> sum(const std::vector<double>& partials, std::size_t slots) = 0;

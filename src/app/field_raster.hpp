@@ -9,6 +9,7 @@
 #include "case.hpp"
 #include "particle_output.hpp"
 #include "render/particle_pictures.hpp"
+#include "simulation.hpp"
 
 #include <array>
 
@@ -22,5 +23,9 @@ struct FieldRasters {
 // The first `fluid` particles of the frame are the fluid; size: cells across and up.
 FieldRasters field_rasters(const Case& c, const io::ParticleFrame& particles, std::size_t fluid,
                            std::array<int, 2> size);
+// The same from the simulation's fluid at its last output_fields() (Simulation::
+// interpolate): in a run cut among ranks each cell read by the rank that owns it, the
+// rasters whole on the first rank only. Collective when cut.
+FieldRasters field_rasters(Simulation& sim, std::array<int, 2> size);
 
 } // namespace dsph::app

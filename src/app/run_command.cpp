@@ -24,6 +24,7 @@
 #include "phase_clock.hpp"
 #include "pictures.hpp"
 #include "progress.hpp"
+#include "render/particle_pictures.hpp"
 #include "run_checkpoint.hpp"
 #include "run_simulation.hpp"
 #include "signals.hpp"
@@ -253,17 +254,18 @@ RunOutcome run_case(const io::LoadedCase& loaded, const std::filesystem::path& o
     if (!vtu && !png)
       return;
     PhaseClock clock;
-    // Collective when cut: the frame, the body surfaces, and the whole frame for the
-    // pictures or for one process's file. A cut run's frame is a .pvtu of one piece a
-    // rank (its own fluid; the first's with every ghost), written by each.
+    // Collective when cut: the frame, the pictures' rasters and the body surfaces, each
+    // read where its fluid is. A cut run's frame is a .pvtu of one piece a rank (its own
+    // fluid; the first's with every ghost), written by each.
     const io::ParticleFrame part = run->frame_part();
     if (vtu && run->cut())
       io::write_vtu(
           part, io::VtkSeries::piece_path(out, "particles", record.particle_frames, rank_index())
                     .string());
-    const io::ParticleFrame frame =
-        png || (vtu && !run->cut()) ? run->whole_frame(part) : io::ParticleFrame{};
     io::OutlineFrame outlines = outline_frame(sim);
+    std::optional<FieldRasters> rasters;
+    if (png && draws_fields(c))
+      rasters = field_rasters(sim, render::field_raster_size(picture_frame(c, t, outlines)));
     const std::vector<SurfaceTable> surfaces = surface_tables(sim);
     if (vtu) {
       run->wait_for_ranks(); // every piece on disk before the .pvtu lists it
@@ -276,7 +278,7 @@ RunOutcome run_case(const io::LoadedCase& loaded, const std::filesystem::path& o
         if (run->cut())
           files->particles.write_pieces(part.time, rank_count());
         else
-          files->particles.write(frame);
+          files->particles.write(part);
         if (files->body) {
           write_surface_csv(surfaces, out, files->body->frames());
           files->body->write(outlines);
@@ -289,7 +291,7 @@ RunOutcome run_case(const io::LoadedCase& loaded, const std::filesystem::path& o
         summary.output_times.frames_s += clock.lap();
       }
       if (png) {
-        draw_pictures(c, frame, outlines, run->fluid_count(), &tracker_points, out / "png",
+        draw_pictures(c, t, outlines, rasters ? &*rasters : nullptr, &tracker_points, out / "png",
                       record.pictures);
         if (!surfaces.empty())
           draw_surface_plot(c, surfaces, out / "png", record.pictures);

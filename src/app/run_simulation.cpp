@@ -84,21 +84,6 @@ io::ParticleFrame RunSimulation::frame_part() {
   return fluid;
 }
 
-io::ParticleFrame RunSimulation::whole_frame(const io::ParticleFrame& own) const {
-  if (!cut_)
-    return own;
-  const std::size_t n = stepper_->fluid_count();
-  const std::vector<double> fluid =
-      decomposition::gather_in_key_order(frame_rows(own, 0, n), frame_row_width, cut_->own_keys());
-  if (!first_rank())
-    return {};
-  io::ParticleFrame whole;
-  whole.time = own.time;
-  append_frame_rows(fluid, whole);
-  append_frame_rows(frame_rows(own, n, own.x.size() - n), whole); // the ghosts
-  return whole;
-}
-
 void RunSimulation::wait_for_ranks() const {
   if (cut_)
     decomposition::max_over_ranks(0);
@@ -194,9 +179,6 @@ RunSimulation::RunSimulation(const Case& c, FluidParticles all, const std::vecto
 RunSimulation::~RunSimulation() = default;
 io::ParticleFrame RunSimulation::frame_part() {
   return app::particle_frame(*stepper_);
-}
-io::ParticleFrame RunSimulation::whole_frame(const io::ParticleFrame& part) const {
-  return part;
 }
 void RunSimulation::wait_for_ranks() const {}
 SimulationSnapshot RunSimulation::snapshot() const {

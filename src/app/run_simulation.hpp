@@ -1,9 +1,10 @@
 // The simulation of a run as this process holds it. One process: the Simulation itself.
 // Under mpirun with more than one rank: this rank's part of a run cut among the ranks
-// (decomposition/), which steps, reads the probes, the body surfaces and its own
-// particles' frame fields, and whose particles are gathered to rank 0 in one process's
-// order for the frames and checkpoints, so that every file is the one process's. Rank 0
-// writes every file and prints; the others step beside it.
+// (decomposition/), which steps and reads what lies in its cells (probes, pixels, body
+// nodes and ghosts, its own particles' frame fields) and writes its piece of each particle
+// frame; its particles are gathered to rank 0 in one process's order for the checkpoints,
+// so that every file holds the one process's values. Rank 0 writes every other file and
+// prints; the others step beside it.
 #pragma once
 
 #include "case.hpp"
@@ -56,10 +57,6 @@ public:
   // output_frames.hpp): every particle in one process; a cut run's own fluid, then every
   // ghost (with their fields on the first rank). Collective when cut.
   io::ParticleFrame frame_part();
-  // The whole frame from every rank's part, on the first rank: every rank's fluid in one
-  // process's order, then the ghosts; empty elsewhere; `part` in one process. Collective
-  // when cut.
-  io::ParticleFrame whole_frame(const io::ParticleFrame& part) const;
   // Returns once every rank has called it (what each wrote before is on disk); nothing in
   // one process.
   void wait_for_ranks() const;
