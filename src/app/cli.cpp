@@ -64,8 +64,11 @@ Options:
   --version          the version
 
 Several processes: `mpirun -np R deltasph run|convergence ...` cuts the run
-among R ranks (OpenMPI); every file is byte for byte the one-process run's, and
-a checkpoint restarts on any number of ranks.
+among R ranks (OpenMPI); every file holds the one-process run's values (the
+particle frames as .pvtu, one piece a rank), and a checkpoint restarts on any
+number of ranks. SIGTERM to the ranks (or one of them): all checkpoint and exit
+143, and so does mpirun; to mpirun itself: the same, but mpirun exits 1 and kills
+the ranks 1 s later unless OMPI_MCA_odls_base_sigkill_timeout=30 is set for it.
 
 Exit status: 0 done, 1 bad input (the message names the file, key or line),
 2 the run diverged (the message gives the time and the first bad particle; the

@@ -9,7 +9,8 @@
 # walls, probes, trackers) at D/dx = 10 to tU/D = 1, the Taylor-Green box periodic in x
 # and y, and the ellipse (a body with curvature from 2 to 0.5 of the cylinder's). A
 # checkpoint written on 3 ranks restarts on 2 to the same files; SIGTERM to mpirun stops
-# every rank with one checkpoint that restarts on 3 ranks to the same files; a bad key
+# every rank with one checkpoint that restarts on 3 ranks to the same files, SIGTERM to
+# one rank stops them all and mpirun exits 143; a bad key
 # exits 1 with one message; a divergence exits 2 on every rank with one process's step
 # and checkpoint; a rank killed makes mpirun fail, not hang; `mpirun deltasph
 # convergence` writes the one-process study.
@@ -111,6 +112,22 @@ test -f "$last" || fail "the summary names no checkpoint"
 echo "stopped on 2 ranks (mpirun exit $status): $(grep 'stopped by' "$work/cyl_sig.log")"
 ranks 3 run --restart "$last" >"$work/cyl_sig_re.log" 2>&1 || fail "restart on 3 ranks: $(tail -n 5 "$work/cyl_sig_re.log")"
 same_files "$work/cyl_1" "$work/cyl_sig" '^(case\.toml|checkpoints/.*)$' 35
+
+# SIGTERM to one rank alone (as a scheduler may signal the ranks, not mpirun): every rank
+# stops at the same step with one checkpoint, and mpirun passes their 143 on.
+"$mpiexec" --oversubscribe --allow-run-as-root -np 2 "$app" run "${cylinder[@]}" --set time.end=5 \
+  --set time.checkpoint_every=0.25 --out "$work/cyl_rank_sig" >"$work/cyl_rank_sig.log" 2>&1 &
+pid=$!
+first_checkpoint "$work/cyl_rank_sig" $pid "$work/cyl_rank_sig.log" 90
+kill -TERM "$(pgrep -P $pid -f deltasph | tail -n 1)"
+status=0
+wait $pid || status=$?
+pid=
+test $status -eq 143 || fail "SIGTERM to one rank: mpirun exited $status, not 143"
+test "$(grep -c 'stopped by SIGTERM' "$work/cyl_rank_sig.log")" -eq 1 ||
+  fail "not one message: $(cat "$work/cyl_rank_sig.log")"
+grep -q '"status": "interrupted"' "$work/cyl_rank_sig/summary.json" || fail "not interrupted"
+echo "SIGTERM to one rank: mpirun exited $status"
 
 # A rank that dies (SIGKILL) makes mpirun fail within seconds, never hang.
 "$mpiexec" --oversubscribe --allow-run-as-root -np 2 "$app" run "${cylinder[@]}" --set time.end=5 \
