@@ -272,8 +272,7 @@ std::vector<ProbeValues> Simulation::interpolate(const std::vector<Vec>& points,
   // A cut run: the points of its own cells, each independent of the others.
   parallel_for(static_cast<std::ptrdiff_t>(points.size()), [&](std::ptrdiff_t k) {
     const Vec& x = points[static_cast<std::size_t>(k)];
-    if (!exchange_ || exchange_->own_cells()[static_cast<std::size_t>(grid_.cell_of(
-                          Vec(case_.domain.wrap(0, x[0]), case_.domain.wrap(1, x[1]))))])
+    if (reads_at(x))
       values[static_cast<std::size_t>(k)] = shepard_probe(x, scheme_.kernel, grid_, f);
   });
   if (exchange_) { // and the others' from their owners
@@ -306,15 +305,11 @@ std::vector<SurfaceStress> Simulation::surface_stress(std::size_t solid,
                     fields_.volume.data()};
   // A cut run: each value from the rank that owns the cell of the point it is read at
   // (the station's inner point, the ghost), whose halo holds the fluid it reads.
-  auto owned = [&](const Vec& x) {
-    return !exchange_ || exchange_->own_cells()[static_cast<std::size_t>(grid_.cell_of(
-                             Vec(case_.domain.wrap(0, x[0]), case_.domain.wrap(1, x[1]))))];
-  };
   std::vector<char> computed;
   std::vector<Vec> ghost_points;
   for (std::size_t j = 0; j < ghosts_.size() && exchange_; ++j) {
     ghost_points.emplace_back(ghosts_.position[0][j], ghosts_.position[1][j]);
-    computed.push_back(owned(ghost_points.back()));
+    computed.push_back(reads_at(ghost_points.back()));
   }
   std::vector<Vec> ghost_force =
       ghost_viscous_forces(scheme_, grid_, y, fields_, ghosts_, ghost_sight_planes_,
@@ -325,7 +320,7 @@ std::vector<SurfaceStress> Simulation::surface_stress(std::size_t solid,
     inner.push_back(s.x + scheme_.kernel.h() * s.normal);
     points.push_back(s.x);
     pressure[points.size() - 1] =
-        owned(inner.back()) ? surface_pressure(s, scheme_.kernel, grid_, f) : 0.0;
+        reads_at(inner.back()) ? surface_pressure(s, scheme_.kernel, grid_, f) : 0.0;
   }
   if (exchange_) {
     std::vector<double> forces(dim * ghost_force.size());
@@ -534,6 +529,11 @@ void Simulation::step(bool sample_ledger) {
         case_.domain, solids_, solid_states(), {y.tracker[0], y.tracker[1]}, layout_.trackers()));
   }
   phases_.checks += clock.lap();
+}
+
+bool Simulation::reads_at(const Vec& x) const {
+  return !exchange_ || exchange_->own_cells()[static_cast<std::size_t>(grid_.cell_of(
+                           Vec(case_.domain.wrap(0, x[0]), case_.domain.wrap(1, x[1]))))];
 }
 
 std::vector<double> Simulation::sum_tiles(const std::vector<double>& partials,

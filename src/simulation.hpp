@@ -256,6 +256,9 @@ private:
   // A cut run about to be evaluated outside a step: its particles to the owners of their
   // cells now (their order, one process's, kept), and their home tiles those cells'.
   void settle_outside_step();
+  // Whether this process reads the fluid at x: always in one process; when cut, if it
+  // owns x's cell (its halo then holds every particle within 2h of x).
+  bool reads_at(const Vec& x) const;
   // Tile partials added in tile order: this process's, or every rank's when cut.
   std::vector<double> sum_tiles(const std::vector<double>& partials, std::size_t slots) const;
 };

@@ -5,15 +5,15 @@
 # probes.h5 and the checkpoints (as h5dump prints them: the files' own headers differ)
 # and summary.json's figures; its particle frames are .pvtu files of one piece a rank,
 # which VTK's reader joins into one process's particles, every array's value bit for bit
-# (vtu_rows), at one process's times in particles.pvd. Cases: the paper's cylinder in its walled tank (ghosts of the body and the
-# walls, probes, trackers) at D/dx = 10 to tU/D = 1, the Taylor-Green box periodic in x
-# and y, and the ellipse (a body with curvature from 2 to 0.5 of the cylinder's). A
-# checkpoint written on 3 ranks restarts on 2 to the same files; SIGTERM to mpirun stops
-# every rank with one checkpoint that restarts on 3 ranks to the same files, SIGTERM to
-# one rank stops them all and mpirun exits 143; a bad key
-# exits 1 with one message; a divergence exits 2 on every rank with one process's step
-# and checkpoint; a rank killed makes mpirun fail, not hang; `mpirun deltasph
-# convergence` writes the one-process study.
+# (vtu_rows), at one process's times in particles.pvd. Cases: the paper's cylinder in its
+# walled tank (ghosts of the body and the walls, probes, trackers) at D/dx = 10 to tU/D =
+# 1, the Taylor-Green box periodic in x and y, and the ellipse (a body with curvature
+# from 2 to 0.5 of the cylinder's). A checkpoint written on 3 ranks restarts on 2 and on
+# 1 to the same files; SIGTERM to mpirun stops every rank with one checkpoint that
+# restarts on 3 ranks to the same files, SIGTERM to one rank stops them all and mpirun
+# exits 143; a bad key exits 1 with one message; a divergence exits 2 on every rank with
+# one process's step and checkpoint; a rank killed makes mpirun fail, not hang; `mpirun
+# deltasph convergence` writes the one-process study.
 # Usage: ranks.sh DELTASPH CASES_DIR WORK_DIR MPIEXEC VTU_ROWS
 # shellcheck source=common.sh
 source "$(dirname "$0")/common.sh" "$@"
@@ -91,6 +91,11 @@ ranks 2 run --restart "$work/cyl_re/checkpoints/checkpoint_000028.h5" >"$work/cy
   fail "restart on 2 ranks: $(tail -n 5 "$work/cyl_re.log")"
 grep -q "restarting from" "$work/cyl_re.log" || fail "no restart message"
 same_files "$work/cyl_1" "$work/cyl_re" '^(case\.toml|checkpoints/checkpoint_000055\.h5)$' 40
+# ... and in one process, which goes on with whole .vtu frames after the 3 ranks' .pvtu.
+cp -r "$work/cyl_3" "$work/cyl_re1"
+"$app" run --restart "$work/cyl_re1/checkpoints/checkpoint_000028.h5" --threads 1 \
+  2>"$work/cyl_re1.log" || fail "restart in one process: $(tail -n 5 "$work/cyl_re1.log")"
+same_files "$work/cyl_1" "$work/cyl_re1" '^(case\.toml|checkpoints/checkpoint_000055\.h5)$' 40
 
 # SIGTERM to mpirun after the first checkpoint: every rank stops at the same step and
 # they write its checkpoint together (the ranks exit 143; OpenMPI's mpirun itself exits 1
