@@ -1,11 +1,9 @@
 // Fluid particles then ghosts, with the fields of DESIGN.md; body nodes moved rigidly.
 #include "output_frames.hpp"
 
-#include <array>
-
 namespace dsph::app {
 
-io::ParticleFrame particle_frame(Simulation& sim) {
+io::ParticleFrame particle_frame(Simulation& sim, bool with_ghosts) {
   const OutputFields& out = sim.output_fields(); // refreshes fields and ghosts too
   sim.collect_ghosts();
   const FluidFields& f = sim.fluid_fields();
@@ -43,48 +41,11 @@ io::ParticleFrame particle_frame(Simulation& sim) {
         0, 0, 0);
   }
   // Ghosts show their viscous-term velocity u_g^V; u_B is written beside it.
-  for (std::size_t j = 0; j < g.size(); ++j)
+  for (std::size_t j = 0; j < g.size() && with_ghosts; ++j)
     add(g.position[0][j], g.position[1][j], 1, g.solid[j], g.pressure[j], g.density[j], g.u_V[0][j],
         g.u_V[1][j], 0.0, g.mass, g.volume[j], 0, 0.0, g.mirror[0][j], g.mirror[1][j],
         g.normal[0][j], g.normal[1][j], g.u_B[0][j], g.u_B[1][j]);
   return frame;
-}
-
-namespace {
-
-using Frame = io::ParticleFrame;
-constexpr std::array<std::vector<double> Frame::*, 16> real_arrays = {
-    &Frame::x,        &Frame::y,          &Frame::pressure,  &Frame::density,
-    &Frame::ux,       &Frame::uy,         &Frame::vorticity, &Frame::mass,
-    &Frame::volume,   &Frame::kernel_sum, &Frame::mirror_x,  &Frame::mirror_y,
-    &Frame::normal_x, &Frame::normal_y,   &Frame::uB_x,      &Frame::uB_y};
-constexpr std::array<std::vector<int> Frame::*, 3> integer_arrays = {&Frame::type, &Frame::solid,
-                                                                     &Frame::neighbours};
-static_assert(real_arrays.size() + integer_arrays.size() == frame_row_width);
-
-} // namespace
-
-std::vector<double> frame_rows(const io::ParticleFrame& frame, std::size_t first,
-                               std::size_t count) {
-  std::vector<double> rows;
-  rows.reserve(count * frame_row_width);
-  for (std::size_t k = first; k < first + count; ++k) {
-    for (const auto array : real_arrays)
-      rows.push_back((frame.*array).at(k));
-    for (const auto array : integer_arrays)
-      rows.push_back(static_cast<double>((frame.*array).at(k)));
-  }
-  return rows;
-}
-
-void append_frame_rows(const std::vector<double>& rows, io::ParticleFrame& frame) {
-  for (std::size_t at = 0; at + frame_row_width <= rows.size(); at += frame_row_width) {
-    const double* row = rows.data() + at;
-    for (const auto array : real_arrays)
-      (frame.*array).push_back(*row++);
-    for (const auto array : integer_arrays)
-      (frame.*array).push_back(static_cast<int>(*row++));
-  }
 }
 
 io::TrackerFrame tracker_frame(const Simulation& sim) {

@@ -1,4 +1,4 @@
-// A run in one process, or cut among MPI ranks with one process's copy on the first.
+// A run in one process, or cut among MPI ranks.
 #include "run_simulation.hpp"
 
 #include "output_frames.hpp"
@@ -75,13 +75,8 @@ RunSimulation::RunSimulation(const Case& c, FluidParticles all, const std::vecto
 RunSimulation::~RunSimulation() = default;
 
 io::ParticleFrame RunSimulation::frame_part() {
-  io::ParticleFrame part = app::particle_frame(*stepper_);
-  if (!cut_ || first_rank())
-    return part;
-  io::ParticleFrame fluid; // the ghosts go with the first rank's part
-  fluid.time = part.time;
-  append_frame_rows(frame_rows(part, 0, stepper_->fluid_count()), fluid);
-  return fluid;
+  // The ghosts go with the first rank's part.
+  return app::particle_frame(*stepper_, !cut_ || first_rank());
 }
 
 void RunSimulation::wait_for_ranks() const {

@@ -3,7 +3,7 @@
 find_package(MPI REQUIRED COMPONENTS C) # Debian's VTK::mpi links MPI::MPI_C
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 
-add_executable(io_vtk_tests test_particle_output.cpp) # defines CATCH_CONFIG_MAIN
+add_executable(io_vtk_tests test_particle_output.cpp test_vtu_pieces.cpp) # the first defines CATCH_CONFIG_MAIN
 target_link_libraries(io_vtk_tests PRIVATE
   deltasph_io Catch2::Catch2 VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 catch_discover_tests(io_vtk_tests TEST_PREFIX "io: ")

@@ -3,6 +3,7 @@
 #define CATCH_CONFIG_MAIN
 #include "particle_output.hpp"
 #include "vtk_series.hpp"
+#include "vtu_fixtures.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -19,7 +20,6 @@
 #include <vtkSmartPointer.h>
 #include <vtkStringArray.h>
 #include <vtkUnstructuredGrid.h>
-#include <vtkXMLPUnstructuredGridReader.h>
 #include <vtkXMLUnstructuredGridReader.h>
 
 #include <unistd.h>
@@ -36,67 +36,9 @@
 
 namespace fs = std::filesystem;
 using namespace dsph::io;
+using namespace dsph::io::testing;
 
 namespace {
-
-// A fresh folder per test, removed at the end.
-struct ScratchFolder {
-  ScratchFolder() {
-    static int count = 0;
-    path = fs::temp_directory_path() /
-           ("deltasph_io_vtk_" + std::to_string(::getpid()) + "_" + std::to_string(count++));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~ScratchFolder() {
-    std::error_code ignored;
-    fs::remove_all(path, ignored);
-  }
-  fs::path path;
-};
-
-// n_fluid fluid particles then n_ghost ghosts of two solids; every value differs from
-// its neighbours and most are not short decimals, so a lossy path would show.
-ParticleFrame make_frame(std::size_t n_fluid, std::size_t n_ghost, double time, unsigned seed) {
-  std::mt19937_64 random(seed);
-  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
-  const std::size_t n = n_fluid + n_ghost;
-  ParticleFrame f;
-  f.time = time;
-  for (std::size_t i = 0; i < n; ++i) {
-    const bool ghost = i >= n_fluid;
-    f.x.push_back(2.0 * uniform(random));
-    f.y.push_back(uniform(random));
-    f.type.push_back(ghost ? 1 : 0);
-    f.solid.push_back(ghost ? static_cast<int>(i % 2) : -1);
-    f.pressure.push_back(1.0e3 * uniform(random));
-    f.density.push_back(1000.0 + uniform(random));
-    f.ux.push_back(uniform(random));
-    f.uy.push_back(uniform(random));
-    f.vorticity.push_back(10.0 * uniform(random));
-    f.mass.push_back(1.0e-3 * (1.5 + uniform(random)));
-    f.volume.push_back(1.0e-6 * (1.5 + uniform(random)));
-    f.neighbours.push_back(static_cast<int>(20 + i % 17));
-    f.kernel_sum.push_back(ghost ? 0.0 : 0.9 + 0.2 * uniform(random));
-    f.mirror_x.push_back(ghost ? uniform(random) : 0.0);
-    f.mirror_y.push_back(ghost ? uniform(random) : 0.0);
-    f.normal_x.push_back(ghost ? uniform(random) : 0.0);
-    f.normal_y.push_back(ghost ? uniform(random) : 0.0);
-    f.uB_x.push_back(ghost ? uniform(random) : 0.0);
-    f.uB_y.push_back(ghost ? uniform(random) : 0.0);
-  }
-  return f;
-}
-
-vtkSmartPointer<vtkUnstructuredGrid> read_vtu(const fs::path& file) {
-  vtkNew<vtkXMLUnstructuredGridReader> reader;
-  reader->SetFileName(file.string().c_str());
-  reader->Update();
-  REQUIRE(reader->GetErrorCode() == vtkErrorCode::NoError);
-  vtkSmartPointer<vtkUnstructuredGrid> grid = reader->GetOutput();
-  REQUIRE(grid != nullptr);
-  return grid;
-}
 
 std::string read_text(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
@@ -548,77 +490,4 @@ TEST_CASE("writing a frame of 10^6 particles (the figure is printed, not asserte
                                                 << " s CPU (" << static_cast<double>(bytes) / 1.0e6
                                                 << " MB)");
   CHECK(bytes > 0);
-}
-
-TEST_CASE("a frame written in pieces is one data set in a .pvtu, and a restart drops pieces",
-          "[vtk]") {
-  ScratchFolder dir;
-  {
-    VtkSeries series(dir.path, "particles");
-    series.write(make_frame(20, 4, 0.0, 1)); // one process's frame, whole
-    // Two frames of three pieces (ranks): the fluid cut in three, the ghosts with the first.
-    for (std::size_t f = 1; f <= 2; ++f) {
-      const ParticleFrame whole = make_frame(30, 6, 0.1 * static_cast<double>(f), 2);
-      for (int piece = 0; piece < 3; ++piece) {
-        ParticleFrame part = whole;
-        auto keep = [&](auto& array) {
-          std::remove_reference_t<decltype(array)> kept;
-          for (std::size_t i = 0; i < array.size(); ++i)
-            if (i < 30 ? static_cast<int>(i % 3) == piece : piece == 0)
-              kept.push_back(array[i]);
-          array = kept;
-        };
-        keep(part.x), keep(part.y), keep(part.type), keep(part.solid), keep(part.pressure);
-        keep(part.density), keep(part.ux), keep(part.uy), keep(part.vorticity), keep(part.mass);
-        keep(part.volume), keep(part.neighbours), keep(part.kernel_sum), keep(part.mirror_x);
-        keep(part.mirror_y), keep(part.normal_x), keep(part.normal_y), keep(part.uB_x);
-        keep(part.uB_y);
-        write_vtu(part, VtkSeries::piece_path(dir.path, "particles", f, piece).string());
-      }
-      series.write_pieces(whole.time, 3);
-    }
-    const std::vector<PvdEntry> entries = read_pvd(series.pvd_path());
-    REQUIRE(entries.size() == 3);
-    CHECK(entries[0].file == "particles/particles_000000.vtu");
-    CHECK(entries[1].file == "particles/particles_000001.pvtu");
-    CHECK(entries[2].time == 0.2);
-    // VTK's parallel reader joins the pieces: every particle, every array.
-    vtkNew<vtkXMLPUnstructuredGridReader> reader;
-    reader->SetFileName(series.pvtu_path(1).string().c_str());
-    reader->Update();
-    REQUIRE(reader->GetErrorCode() == vtkErrorCode::NoError);
-    vtkUnstructuredGrid* grid = reader->GetOutput();
-    CHECK(grid->GetNumberOfPoints() == 36);
-    CHECK(grid->GetNumberOfCells() == 36);
-    const auto grid_whole = read_vtu(series.file_path(0));
-    REQUIRE(grid->GetPointData()->GetNumberOfArrays() ==
-            grid_whole->GetPointData()->GetNumberOfArrays());
-    for (int k = 0; k < grid_whole->GetPointData()->GetNumberOfArrays(); ++k) {
-      vtkDataArray* expected = grid_whole->GetPointData()->GetArray(k);
-      vtkDataArray* read = grid->GetPointData()->GetArray(expected->GetName());
-      INFO(expected->GetName());
-      REQUIRE(read != nullptr);
-      CHECK(read->GetNumberOfComponents() == expected->GetNumberOfComponents());
-      CHECK(read->GetDataType() == expected->GetDataType());
-    }
-    double total_mass = 0.0, expected_mass = 0.0;
-    vtkDataArray* mass = grid->GetPointData()->GetArray("mass");
-    for (vtkIdType i = 0; i < 36; ++i)
-      total_mass += mass->GetTuple1(i);
-    for (double m : make_frame(30, 6, 0.1, 2).mass)
-      expected_mass += m;
-    CHECK(total_mass == Approx(expected_mass).epsilon(1e-14));
-  }
-  // A restart from a checkpoint after 2 frames, on any number of ranks.
-  VtkSeries restarted(dir.path, "particles");
-  restarted.resume(2);
-  CHECK(read_pvd(restarted.pvd_path()).back().file == "particles/particles_000001.pvtu");
-  CHECK(fs::exists(VtkSeries::piece_path(dir.path, "particles", 1, 2)));
-  CHECK_FALSE(fs::exists(restarted.pvtu_path(2)));
-  for (int piece = 0; piece < 3; ++piece)
-    CHECK_FALSE(fs::exists(VtkSeries::piece_path(dir.path, "particles", 2, piece)));
-  // ... and a frame that names a missing file is refused.
-  fs::remove(restarted.pvtu_path(1));
-  VtkSeries again(dir.path, "particles");
-  CHECK_THROWS_WITH(again.resume(2), Catch::Contains("particles_000001.pvtu' is missing"));
 }
