@@ -32,8 +32,9 @@ const std::vector<KeySpec>& case_schema() {
        "psi_ji with the renormalised density gradients (false: rho_j - rho_i)"},
       {"scheme.viscous_extension", T::text, "\"u0m\"", "",
        "ghost velocity of the viscous term: u0m, noslip_mirror or normal_kept"},
-      {"scheme.shifting", T::text, "\"none\"", "",
-       "particle shifting: none (the paper's scheme) or delta_plus (Sun et al. 2017)"},
+      {"scheme.shifting", T::text, "\"delta_plus\"", "",
+       "particle shifting: delta_plus (Sun et al. 2017, the default) or none (the paper's "
+       "scheme)"},
       {"time.end", T::real, nullptr, "s", "end time (required)"},
       {"time.ledger_every_steps", T::integer, "10", "steps", "ledger sample interval"},
       {"time.vtu_every", T::real, nullptr, "s",

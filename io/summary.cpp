@@ -78,6 +78,10 @@ void write_summary(const std::filesystem::path& path, const RunSummary& s) {
                                   {"entry_largest_count", s.largest_entry},
                                   {"entry_samples", s.entry_samples},
                                   {"entry_episodes", s.entry_episodes}};
+  if (s.status == "finished")
+    j["velocity_noise"] = {{"rms_over_U", s.velocity_noise_over_U},
+                           {"particles", s.velocity_noise_particles},
+                           {"where", "fluid with |omega| >= U / L, at the end"}};
   j["trackers"] = {{"count", s.trackers}, {"projections", s.tracker_projections}};
   if (s.restarted_from_step >= 0)
     j["restarted_from_step"] = s.restarted_from_step;

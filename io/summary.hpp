@@ -42,6 +42,10 @@ struct RunSummary {
   // count at a sample and the samples with any; entry episodes (runs of such samples).
   std::size_t largest_grazing = 0, largest_entry = 0;
   long grazing_samples = 0, entry_samples = 0, entry_episodes = 0;
+  // The particles' disorder at the end of a finished run (Simulation::velocity_noise):
+  // the rms of |u_i - <u>_i| / U over the fluid with |omega| >= U / L, and its count.
+  double velocity_noise_over_U = 0.0;
+  std::size_t velocity_noise_particles = 0;
   std::size_t trackers = 0;
   long long tracker_projections = 0; // trackers moved out of a body or back into the tank
   long restarted_from_step = -1;     // -1: not a restart

@@ -53,6 +53,9 @@ void compute_density_gradient(const SchemeParameters& scheme, const NeighbourGri
   double* grad_x = fields.density_gradient[0].data();
   double* grad_y = fields.density_gradient[1].data();
   const bool shifting = scheme.shifting != Shifting::none;
+  if (shifting)
+    for (auto& v : fields.shift_velocity)
+      v.resize(fields.pressure.size());
   double* shift_x = shifting ? fields.shift_velocity[0].data() : nullptr;
   double* shift_y = shifting ? fields.shift_velocity[1].data() : nullptr;
   for_each_particle(

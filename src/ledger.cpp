@@ -1,6 +1,7 @@
 // Energies of the particle system and the layout of a ledger row.
 #include "ledger.hpp"
 
+#include "neighbour_loop.hpp"
 #include "parallel.hpp"
 
 #include <stdexcept>
@@ -30,27 +31,16 @@ std::vector<double> energy_partials(const StateView<const double>& y, const doub
                                     std::size_t n, const LinearEquationOfState& eos,
                                     const Vec& gravity, const std::int32_t* home_tile,
                                     const std::vector<int>* tiles, int tile_count) {
-  const std::size_t count = tiles ? tiles->size() : static_cast<std::size_t>(tile_count);
-  std::vector<std::int32_t> index(static_cast<std::size_t>(tile_count), -1);
-  for (std::size_t k = 0; k < count; ++k)
-    index[tiles ? (*tiles)[k] : static_cast<int>(k)] = static_cast<std::int32_t>(k);
-  std::vector<double> e(3 * count, 0.0);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (home_tile[i] < 0)
-      continue;
-    const std::int32_t k = index[home_tile[i]];
-    if (k < 0)
-      throw std::logic_error("energy_partials: a particle's home tile is not among those given");
+  return particle_partials(n, home_tile, tiles, tile_count, 3, [&](std::size_t i, double* e) {
     double u2 = 0.0, gr = 0.0;
     for (int a = 0; a < dim; ++a) {
       u2 += y.u[a][i] * y.u[a][i];
       gr += gravity[a] * y.r[a][i];
     }
-    e[3 * k] += 0.5 * mass[i] * u2;
-    e[3 * k + 1] -= mass[i] * gr;
-    e[3 * k + 2] += mass[i] * eos.elastic_energy(y.rho[i]);
-  }
-  return e;
+    e[0] += 0.5 * mass[i] * u2;
+    e[1] -= mass[i] * gr;
+    e[2] += mass[i] * eos.elastic_energy(y.rho[i]);
+  });
 }
 
 namespace {

@@ -127,6 +127,31 @@ struct HomeTiles {
   const std::vector<int>* tiles = nullptr;
 };
 
+// Partials of `slots` values a particle per home tile, without neighbours: add(i,
+// partial) adds particle i's values to the partial of its home tile home_tile[i] (one of
+// `tiles`, ascending, or of [0, tile_count) without; particles at -1 are left out),
+// each tile's particles in the order of the arrays. The partials are returned in the
+// order of the tiles, for a decomposition to add up as one process does.
+template <class Add>
+std::vector<double> particle_partials(std::size_t n, const std::int32_t* home_tile,
+                                      const std::vector<int>* tiles, int tile_count,
+                                      std::size_t slots, Add&& add) {
+  const std::size_t count = tiles ? tiles->size() : static_cast<std::size_t>(tile_count);
+  std::vector<std::int32_t> index(static_cast<std::size_t>(tile_count), -1);
+  for (std::size_t k = 0; k < count; ++k)
+    index[tiles ? (*tiles)[k] : static_cast<int>(k)] = static_cast<std::int32_t>(k);
+  std::vector<double> partials(slots * count, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (home_tile[i] < 0)
+      continue;
+    const std::int32_t k = index[home_tile[i]];
+    if (k < 0)
+      throw std::logic_error("particle_partials: a particle's home tile is not among those given");
+    add(i, &partials[slots * static_cast<std::size_t>(k)]);
+  }
+  return partials;
+}
+
 // Calls body(i, fluid_neighbours, ghost_neighbours, partial) for every point i of `grid`
 // that `home` computes, tile by tile and cell by cell, with its neighbours among the
 // points of `grid` and of `ghosts`; `partial` is that of i's home tile. Returns one

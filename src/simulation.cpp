@@ -255,6 +255,30 @@ const OutputFields& Simulation::output_fields() {
   return output_;
 }
 
+Simulation::VelocityNoise Simulation::velocity_noise(double vorticity) {
+  const OutputFields& out = output_fields();
+  // Per tile of each particle's cell now, as current_row sums the energies.
+  const std::vector<std::int32_t> tiles_now =
+      exchange_ ? std::vector<std::int32_t>{} : tiles_of_cells_now();
+  const std::int32_t* home = tiles_now.empty() ? home_tile_.data() : tiles_now.data();
+  const std::vector<double> sums =
+      sum_tiles(particle_partials(layout_.fluid(), home, exchange_ ? &exchange_->tiles() : nullptr,
+                                  grid_.tile_count(), 2,
+                                  [&](std::size_t i, double* partial) {
+                                    const std::size_t k = point_of(i);
+                                    if (std::abs(out.vorticity[k]) < vorticity)
+                                      return;
+                                    partial[0] += out.velocity_noise[k] * out.velocity_noise[k];
+                                    partial[1] += 1.0;
+                                  }),
+                2);
+  VelocityNoise noise;
+  noise.particles = static_cast<std::size_t>(sums[1]);
+  if (noise.particles > 0)
+    noise.rms = std::sqrt(sums[0] / sums[1]);
+  return noise;
+}
+
 std::vector<ProbeValues> Simulation::probe(const std::vector<Vec>& points) {
   output_fields();
   return interpolate(points, Readers::every_rank);

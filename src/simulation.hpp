@@ -140,6 +140,15 @@ public:
   // Vorticity and neighbour counts at the current state (one extra evaluation of the
   // stage, then one pass); the fields and ghosts are then those of the current state.
   const OutputFields& output_fields();
+  // The particles' disorder at the current state (after output_fields(), evaluated again
+  // here): the rms of OutputFields::velocity_noise over the fluid whose |vorticity| is at
+  // least `vorticity` [1/s] (a wake and its boundary layers), and how many particles that
+  // is. Collective when cut, summed as one process does.
+  struct VelocityNoise {
+    double rms = 0.0; // [m/s]
+    std::size_t particles = 0;
+  };
+  VelocityNoise velocity_noise(double vorticity);
   // The flow at the points (probes.hpp) at the current state: u, v, p and the vorticity
   // by Shepard interpolation over the fluid, after output_fields().
   std::vector<ProbeValues> probe(const std::vector<Vec>& points);

@@ -3,6 +3,7 @@
 
 #include "neighbour_loop.hpp"
 #include "parallel.hpp"
+#include "shepard_average.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -63,17 +64,9 @@ void TrackerInterpolation::velocity(const WendlandC2& kernel, const NeighbourGri
     for (std::int32_t n = first; n < last; ++n) {
       const std::int32_t k = grid_.sorted()[n];
       block.neighbours_of(p[0][k], p[1][k], support2, list);
-      double weight = 0.0, sum_x = 0.0, sum_y = 0.0;
-      for (std::size_t m = 0; m < list.size; ++m) {
-        const std::int32_t s = list.slot[m];
-        const std::int32_t j = list.j[s];
-        const double w = kernel.value(std::sqrt(list.r2[s])) * volume[j];
-        weight += w;
-        sum_x += w * u[0][j];
-        sum_y += w * u[1][j];
-      }
-      velocity[0][k] = weight > 0.0 ? sum_x / weight : 0.0;
-      velocity[1][k] = weight > 0.0 ? sum_y / weight : 0.0;
+      const Vec average = shepard_velocity(kernel, list, u, volume).u;
+      velocity[0][k] = average[0];
+      velocity[1][k] = average[1];
     }
   });
 }

@@ -1,6 +1,8 @@
 // One pass over the neighbours at output times only.
 #include "vorticity.hpp"
 
+#include "shepard_average.hpp"
+
 #include <cmath>
 
 namespace dsph {
@@ -13,6 +15,7 @@ void compute_output_fields(const WendlandC2& kernel, const NeighbourGrid& grid,
   out.vorticity.assign(n, 0.0);
   out.neighbours.assign(n, 0);
   out.kernel_sum.assign(n, 0.0);
+  out.velocity_noise.assign(n, 0.0);
   const PerAxis<const double*> r{fields.position[0].data(), fields.position[1].data()};
   const double* V = fields.volume.data();
   auto curl = [&](const NeighbourList& nb, const double* ux, const double* uy, const double* Vj,
@@ -44,6 +47,9 @@ void compute_output_fields(const WendlandC2& kernel, const NeighbourGrid& grid,
         };
         out.kernel_sum[i] = kernel.value(0.0) * V[i] + volume_sum(fluid, V) +
                             volume_sum(ghost, ghosts.volume.data());
+        const ShepardVelocity average = shepard_velocity(kernel, fluid, {y.u[0], y.u[1]}, V);
+        if (average.weight > 0.0)
+          out.velocity_noise[i] = std::hypot(uxi - average.u[0], uyi - average.u[1]);
       });
 }
 

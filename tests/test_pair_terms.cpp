@@ -84,8 +84,13 @@ TEST_CASE("The right-hand side conserves momentum to round-off on a periodic box
   CHECK(momentum_rate.norm() < 1e-13 * scale);
 }
 
+// With shifting (the default) the particles also move with du_shift, whose kernel-sum
+// gradient vanishes on the uniform lattice to round-off (its scale beta U = 4 m/s);
+// the paper's scheme moves them with u exactly.
 TEST_CASE("A uniform state in uniform motion has a zero right-hand side") {
-  const Case c = periodic_box(1.0 / 32);
+  const Shifting shifting = GENERATE(Shifting::none, Shifting::delta_plus);
+  Case c = periodic_box(1.0 / 32);
+  c.scheme.shifting = shifting;
   FluidParticles p = fill_tank(c);
   for (std::size_t i = 0; i < p.size(); ++i) {
     p.u[0][i] = 0.3;
@@ -99,7 +104,12 @@ TEST_CASE("A uniform state in uniform motion has a zero right-hand side") {
   for (std::size_t i = 0; i < sim.fluid_count(); ++i) {
     max_acc = std::max({max_acc, std::abs(d.u[0][i]), std::abs(d.u[1][i])});
     max_drho = std::max(max_drho, std::abs(d.rho[i]));
-    CHECK(d.r[0][i] == 0.3);
+    if (shifting == Shifting::none) {
+      CHECK(d.r[0][i] == 0.3);
+    } else {
+      CHECK(std::abs(d.r[0][i] - 0.3) < 1e-14);
+      CHECK(std::abs(d.r[1][i] + 0.2) < 1e-14);
+    }
   }
   // Scales: c0^2 rho0 / h = 1600 for accelerations, rho0 U / h = 8 for drho/dt.
   CHECK(max_acc < 1e-12);

@@ -378,6 +378,10 @@ RunOutcome run_case(const io::LoadedCase& loaded, const std::filesystem::path& o
       const LedgerRow last = sim.current_row(); // collective when cut
       summary.final_relative_balance_residual = relative_balance(last, sim.initial_energies());
       record_row(last);
+      const double U = c.reference.U, L = c.reference.L;
+      const Simulation::VelocityNoise noise = sim.velocity_noise(U / L); // collective
+      summary.velocity_noise_over_U = noise.rms / U;
+      summary.velocity_noise_particles = noise.particles;
       sample_probes(true, true);
       write_outputs(true);
       if (record.checkpoint.due_at_end(sim.time()))
@@ -432,9 +436,15 @@ RunOutcome run_case(const io::LoadedCase& loaded, const std::filesystem::path& o
   summary.tracker_projections = sim.tracker_projections();
   summary.last_checkpoint = last_checkpoint.string();
   io::write_summary(out / "summary.json", summary);
-  if (status == 0)
+  if (status == 0) {
+    std::fprintf(stderr,
+                 "deltasph: velocity noise at the end: rms |u - <u>| / U = %.3g over the %zu "
+                 "fluid particles with |omega| >= U / L (<u>: the Shepard average over the "
+                 "neighbours)\n",
+                 summary.velocity_noise_over_U, summary.velocity_noise_particles);
     std::fprintf(stderr, "deltasph: done; relative balance residual %.3g; results in %s\n",
                  summary.final_relative_balance_residual, out.string().c_str());
+  }
   return outcome;
 }
 

@@ -19,8 +19,10 @@ expect_status("missing case file exits 1" 1 "nope.toml: cannot open" ${app} chec
 expect_status("negative dx exits 1" 1 "resolution.dx: must be positive" ${app} run ${tg} --set resolution.dx=-0.1 --out ${work}/neg)
 expect_status("unknown option exits 1" 1 "unknown option --frobnicate" ${app} run --frobnicate)
 expect_status("check prints counts and cost" 0 "10000 fluid.*dt = .*cost" ${app} check ${tg})
-expect_status("check shows the scheme's shifting" 0 "scheme: shifting = delta_plus, viscous_extension = u0m"
-              ${app} check ${tg} --set scheme.shifting=delta_plus)
+expect_status("check shows the scheme's shifting, delta_plus by default" 0 "scheme: shifting = delta_plus, viscous_extension = u0m"
+              ${app} check ${tg})
+expect_status("check shows the paper's scheme where the case names it" 0 "scheme: shifting = none, viscous_extension = u0m"
+              ${app} check ${tg} --set scheme.shifting=none)
 # A case that names no background pressure gets the flow's default, and check says why;
 # one that names it keeps it.
 expect_status("check prints the default background pressure and why" 0
@@ -110,6 +112,21 @@ add_test(NAME "app: each entry episode is warned about once and counted in summa
                         counted=$(tr -d ' \\n' < \"$2/summary.json\" | grep -o '\"entry_episodes\":[0-9]*' | cut -d: -f2) &&
                         echo \"warned $warned, counted $counted\" && test \"$warned\" -ge 1 && test \"$warned\" -eq \"$counted\""
                  ${app} ${cases}/cylinder.toml ${work}/entry)
+
+# With the solver's defaults (delta_plus shifting, the flow's background pressure) bodies
+# hold their fluid: none deeper than 0.5 dx at any ledger sample, no mirror node without
+# fluid. Measured: the square (four 90-degree corners) at D/dx = 30 nothing inside; the
+# paper's cylinder at D/dx = 8 nothing inside (the paper's scheme: 9 entries, 2.97 dx
+# deep, at its front), at D/dx = 10 two grazing particles, 0.049 dx.
+add_test(NAME "app: the defaults hold a square's fluid (90-degree corners, D/dx = 30, to tU/D = 5)"
+         COMMAND bash ${here}/solids_hold.sh ${app} ${cases}/square.toml ${work}/square_holds --threads 2)
+add_test(NAME "app: the defaults hold the cylinder's fluid at D/dx = 8 and 10 to tU/D = 18"
+         COMMAND sh -c "bash \"$0\" \"$1\" \"$2\" \"$3\"8 --set resolution.D_over_dx=8 --set trackers.spacing=0.2 --threads 2 &&
+                        bash \"$0\" \"$1\" \"$2\" \"$3\"10 --set resolution.D_over_dx=10 --set trackers.spacing=0.2 --threads 2"
+                 ${here}/solids_hold.sh ${app} ${cases}/cylinder.toml ${work}/cylinder_holds)
+set_tests_properties("app: the defaults hold a square's fluid (90-degree corners, D/dx = 30, to tU/D = 5)"
+                     "app: the defaults hold the cylinder's fluid at D/dx = 8 and 10 to tU/D = 18"
+                     PROPERTIES PROCESSORS 2 TIMEOUT 900)
 
 # A run writes particles.pvd and body.pvd listing every .vtu it wrote, at time.vtu_every,
 # the bodies with their surface distributions, one surface CSV a body frame (from the

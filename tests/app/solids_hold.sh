@@ -1,0 +1,31 @@
+#!/bin/bash
+# A body run with the solver's defaults (the case names neither a shifting law nor a
+# background pressure) holds its fluid: the run finishes, no fluid particle is ever
+# deeper than 0.5 dx below the body's surface at a ledger sample, and no mirror node
+# is left without fluid (no void opens beside a body).
+# Usage: solids_hold.sh DELTASPH CASE.toml WORK_DIR [--set KEY=VALUE]...
+# A case naming the paper's scheme has those lines taken out first (into
+# WORK_DIR/defaults.toml: such a case must not name files relative to itself).
+source "$(dirname "$0")/common.sh" "$@"
+shift 3
+run_case=$case
+if grep -q '^p_background\|^shifting = ' "$case"; then
+  run_case=$work/defaults.toml
+  grep -v '^p_background\|^shifting = ' "$case" > "$run_case"
+fi
+"$app" run "$run_case" --out "$work/run" --set render.enabled=false \
+  --set time.vtu_every=0 --set time.checkpoint_every=0 "$@" 2> "$work/run.log" ||
+  fail "the run failed: $(tail -n 3 "$work/run.log")"
+summary=$(tr -d ' \n' < "$work/run/summary.json")
+value() { echo "$summary" | grep -o "\"$1\":[^,}]*" | head -n 1 | cut -d: -f2; }
+echo "status $(value status), deepest $(value deepest_below_surface_dx) dx," \
+  "grazing samples $(value grazing_samples), entry episodes $(value entry_episodes)," \
+  "mirror nodes without fluid $(value mirror_nodes_without_fluid)," \
+  "velocity noise $(value rms_over_U) U"
+grep -q "^shifting = 'delta_plus'" "$work/run/case.toml" || fail "the run did not use delta_plus"
+grep -q '^# p_background: not given; the default' "$work/run/case.toml" ||
+  fail "the run did not use the default background pressure"
+test "$(value status)" = '"finished"' || fail "the run did not finish"
+awk -v d="$(value deepest_below_surface_dx)" 'BEGIN { exit !(d < 0.5) }' ||
+  fail "a particle got $(value deepest_below_surface_dx) dx deep into the body"
+test "$(value mirror_nodes_without_fluid)" -eq 0 || fail "mirror nodes without fluid"
