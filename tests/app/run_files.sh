@@ -19,7 +19,8 @@ summary_figures() {
                 "particles_inside_bodies.grazing_samples " \
                 "particles_inside_bodies.entry_largest_count " \
                 "particles_inside_bodies.entry_samples " \
-                "particles_inside_bodies.entry_episodes trackers.count " \
+                "particles_inside_bodies.entry_episodes velocity_noise.rms_over_U " \
+                "velocity_noise.particles trackers.count " \
                 "trackers.projections threads version", keys, " ")
       for (k = 1; k <= n; k++) wanted[keys[k]] = 1
     }
