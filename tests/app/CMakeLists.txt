@@ -118,13 +118,16 @@ add_test(NAME "app: each entry episode is warned about once and counted in summa
 # fluid. Measured: the square (four 90-degree corners) at D/dx = 30 nothing inside; the
 # paper's cylinder at D/dx = 8 nothing inside (the paper's scheme: 9 entries, 2.97 dx
 # deep, at its front), at D/dx = 10 two grazing particles, 0.049 dx.
-add_test(NAME "app: the defaults hold a square's fluid (90-degree corners, D/dx = 30, to tU/D = 5)"
-         COMMAND bash ${here}/solids_hold.sh ${app} ${cases}/square.toml ${work}/square_holds --threads 2)
+# The square's pressure drag, started smoothly (its case's erf start), has no acoustic
+# noise: measured 5.9 % about its mean over 0.5 D/U (16.6 % started by a linear ramp).
+add_test(NAME "app: the defaults hold a square's fluid (90-degree corners, D/dx = 30, to tU/D = 5), its drag without acoustic noise"
+         COMMAND sh -c "DRAG_NOISE_BELOW=0.10 bash \"$0\" \"$1\" \"$2\" \"$3\" --threads 2"
+                 ${here}/solids_hold.sh ${app} ${cases}/square.toml ${work}/square_holds)
 add_test(NAME "app: the defaults hold the cylinder's fluid at D/dx = 8 and 10 to tU/D = 18"
          COMMAND sh -c "bash \"$0\" \"$1\" \"$2\" \"$3\"8 --set resolution.D_over_dx=8 --set trackers.spacing=0.2 --threads 2 &&
                         bash \"$0\" \"$1\" \"$2\" \"$3\"10 --set resolution.D_over_dx=10 --set trackers.spacing=0.2 --threads 2"
                  ${here}/solids_hold.sh ${app} ${cases}/cylinder.toml ${work}/cylinder_holds)
-set_tests_properties("app: the defaults hold a square's fluid (90-degree corners, D/dx = 30, to tU/D = 5)"
+set_tests_properties("app: the defaults hold a square's fluid (90-degree corners, D/dx = 30, to tU/D = 5), its drag without acoustic noise"
                      "app: the defaults hold the cylinder's fluid at D/dx = 8 and 10 to tU/D = 18"
                      PROPERTIES PROCESSORS 2 TIMEOUT 900)
 

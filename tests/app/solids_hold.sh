@@ -3,7 +3,9 @@
 # background pressure) holds its fluid: the run finishes, no fluid particle is ever
 # deeper than 0.5 dx below the body's surface at a ledger sample, and no mirror node
 # is left without fluid (no void opens beside a body).
-# Usage: solids_hold.sh DELTASPH CASE.toml WORK_DIR [--set KEY=VALUE]...
+# With DRAG_NOISE_BELOW set (a fraction), also the first body's pressure-drag noise
+# (drag_noise.awk: about its mean over 0.5 D/U, over tU/D in [2, 5]) must be below it.
+# Usage: [DRAG_NOISE_BELOW=F] solids_hold.sh DELTASPH CASE.toml WORK_DIR [--set KEY=VALUE]...
 # A case naming the paper's scheme has those lines taken out first (into
 # WORK_DIR/defaults.toml: such a case must not name files relative to itself).
 source "$(dirname "$0")/common.sh" "$@"
@@ -29,3 +31,11 @@ test "$(value status)" = '"finished"' || fail "the run did not finish"
 awk -v d="$(value deepest_below_surface_dx)" 'BEGIN { exit !(d < 0.5) }' ||
   fail "a particle got $(value deepest_below_surface_dx) dx deep into the body"
 test "$(value mirror_nodes_without_fluid)" -eq 0 || fail "mirror nodes without fluid"
+if [ -n "${DRAG_NOISE_BELOW:-}" ]; then
+  body=$(head -n 1 "$work/run/forces.csv" | cut -d, -f2 | cut -d: -f1)
+  noise=$(awk -F, -v body="$body" -v t0=2 -v t1=5 -v width=0.5 -f "$(dirname "$0")/drag_noise.awk" \
+    "$work/run/forces.csv")
+  echo "pressure-drag noise of $body over tU/D in [2, 5]: $noise of its mean"
+  awk -v n="$noise" -v limit="$DRAG_NOISE_BELOW" 'BEGIN { exit !(n < limit) }' ||
+    fail "the pressure-drag noise $noise is not below $DRAG_NOISE_BELOW"
+fi
