@@ -140,10 +140,10 @@ public:
   // Vorticity and neighbour counts at the current state (one extra evaluation of the
   // stage, then one pass); the fields and ghosts are then those of the current state.
   const OutputFields& output_fields();
-  // The particles' disorder at the current state (after output_fields(), evaluated again
-  // here): the rms of OutputFields::velocity_noise over the fluid whose |vorticity| is at
-  // least `vorticity` [1/s] (a wake and its boundary layers), and how many particles that
-  // is. Collective when cut, summed as one process does.
+  // The particles' disorder at the current state (it calls output_fields(), one extra
+  // evaluation): the rms of OutputFields::velocity_noise over the fluid whose |vorticity|
+  // is at least `vorticity` [1/s] (a wake and its boundary layers), and how many
+  // particles that is. Collective when cut, summed as one process does.
   struct VelocityNoise {
     double rms = 0.0; // [m/s]
     std::size_t particles = 0;
