@@ -19,7 +19,8 @@ struct FluidFields {
   std::vector<double> pressure;
   std::vector<double> volume;
   PerAxis<std::vector<double>> density_gradient;
-  // du_shift of shifting.hpp, with the density gradient's pass; empty without shifting.
+  // du_shift of shifting.hpp, sized and filled by the density gradient's pass; empty
+  // without shifting.
   PerAxis<std::vector<double>> shift_velocity;
 
   void resize(std::size_t n);

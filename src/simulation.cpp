@@ -57,10 +57,7 @@ Simulation::Simulation(const Case& c, FluidParticles particles, std::vector<Soli
     std::copy(seeds.r[a].begin(), seeds.r[a].end(), y.tracker[a]);
   mass_ = std::move(particles.mass);
   residual_floor_ = 1e-3 * c.fluid.rho0 * std::pow(c.reference.U, 3) * c.reference.L;
-  fields_.resize(n);
-  if (scheme_.shifting != Shifting::none)
-    for (auto& v : fields_.shift_velocity)
-      v.resize(n);
+  fields_.resize(n); // the density-gradient pass sizes the shift velocity
   initial_ = exchange_ ? exchange_->initial_energies()
                        : compute_energies(state(), mass_.data(), n, scheme_.eos, scheme_.gravity);
   if (exchange_)
@@ -100,12 +97,8 @@ void Simulation::evaluate(double t, const std::vector<double>& y_flat,
   const StateView<double> dydt =
       local ? StateView<double>(local->layout, local->derivative.data()) : own_dydt;
   const double* mass = local ? local->mass.data() : mass_.data();
-  if (local) {
+  if (local)
     fields_.resize(n);
-    if (scheme_.shifting != Shifting::none)
-      for (auto& v : fields_.shift_velocity)
-        v.resize(n);
-  }
   fields_.update_position(case_.domain, y.r, n);
   grid_.build({fields_.position[0].data(), fields_.position[1].data()}, n);
   fields_.update_pressure_and_volume(scheme_, y.rho, mass, n);

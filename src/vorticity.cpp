@@ -37,17 +37,14 @@ void compute_output_fields(const WendlandC2& kernel, const NeighbourGrid& grid,
             curl(fluid, y.u[0], y.u[1], V, uxi, uyi) +
             curl(ghost, ghosts.u_V[0].data(), ghosts.u_V[1].data(), ghosts.volume.data(), uxi, uyi);
         out.neighbours[i] = static_cast<int>(fluid.size + ghost.size);
-        auto volume_sum = [&](const NeighbourList& nb, const double* Vj) {
-          double sum = 0.0;
-          for (std::size_t k = 0; k < nb.size; ++k) {
-            const std::int32_t s = nb.slot[k];
-            sum += kernel.value(std::sqrt(nb.r2[s])) * Vj[nb.j[s]];
-          }
-          return sum;
-        };
-        out.kernel_sum[i] = kernel.value(0.0) * V[i] + volume_sum(fluid, V) +
-                            volume_sum(ghost, ghosts.volume.data());
+        // The Shepard average's weight is the fluid's part of the kernel sum.
         const ShepardVelocity average = shepard_velocity(kernel, fluid, {y.u[0], y.u[1]}, V);
+        double ghost_sum = 0.0;
+        for (std::size_t k = 0; k < ghost.size; ++k) {
+          const std::int32_t s = ghost.slot[k];
+          ghost_sum += kernel.value(std::sqrt(ghost.r2[s])) * ghosts.volume[ghost.j[s]];
+        }
+        out.kernel_sum[i] = kernel.value(0.0) * V[i] + average.weight + ghost_sum;
         if (average.weight > 0.0)
           out.velocity_noise[i] = std::hypot(uxi - average.u[0], uyi - average.u[1]);
       });
