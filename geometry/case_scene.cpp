@@ -34,6 +34,7 @@ std::vector<dsph::Solid> make_solids(const Case& c, const Scene& scene) {
     s.mirror_node = g.mirror_node;
     s.sight_normal = g.sight_normal;
     s.sight_plane = g.sight_plane;
+    s.two_faces = g.two_faces;
     solids.push_back(std::move(s));
   }
   return solids;

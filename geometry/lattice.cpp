@@ -47,6 +47,7 @@ void GhostLayer::append(const GhostLayer& o) {
   position.insert(position.end(), o.position.begin(), o.position.end());
   sight_normal.insert(sight_normal.end(), o.sight_normal.begin(), o.sight_normal.end());
   sight_plane.insert(sight_plane.end(), o.sight_plane.begin(), o.sight_plane.end());
+  two_faces.insert(two_faces.end(), o.two_faces.begin(), o.two_faces.end());
   surface_point.insert(surface_point.end(), o.surface_point.begin(), o.surface_point.end());
   normal.insert(normal.end(), o.normal.begin(), o.normal.end());
   mirror_node.insert(mirror_node.end(), o.mirror_node.begin(), o.mirror_node.end());
@@ -90,8 +91,8 @@ GhostLayer body_ghosts(const Shape& shape, const Lattice& lattice, double depth,
       const Vec split = s.normal - other->normal;
       const double plane = s.distance - other->distance;
       // Ties (a point exactly on the dividing line) go to the first of the two.
-      row.add(p, s.point, s.normal, split, plane - eps);
-      row.add(p, other->point, other->normal, Vec(-split), -(plane - eps));
+      row.add(p, s.point, s.normal, split, plane - eps, true);
+      row.add(p, other->point, other->normal, Vec(-split), -(plane - eps), true);
     }
   }
   for (const GhostLayer& row : rows)

@@ -46,6 +46,8 @@ struct GhostLayer {
   // (r - r_g) . sight_normal > sight_plane.
   std::vector<Vec> sight_normal;
   std::vector<double> sight_plane;
+  // 1 for each of the two ghosts a point within 2h of two faces is split into.
+  std::vector<char> two_faces;
 
   std::size_t size() const { return position.size(); }
   // The mirror node of Marrone et al. (2011): the reflection of r_g through r_s, where
@@ -53,11 +55,12 @@ struct GhostLayer {
   // Seen, as GhostParticles::sight_planes has it by default, from wherever the fluid
   // lies less than h behind the tangent at r_s.
   void add(const Vec& ghost, const Vec& surface, const Vec& unit_normal, double h) {
-    add(ghost, surface, unit_normal, unit_normal, (surface - ghost).dot(unit_normal) - h);
+    add(ghost, surface, unit_normal, unit_normal, (surface - ghost).dot(unit_normal) - h, false);
   }
-  // A ghost with its own sight rule.
+  // A ghost with its own sight rule, one of a pair at two faces or not.
   void add(const Vec& ghost, const Vec& surface, const Vec& unit_normal, const Vec& sight,
-           double plane) {
+           double plane, bool at_two_faces) {
+    two_faces.push_back(at_two_faces ? 1 : 0);
     position.push_back(ghost);
     surface_point.push_back(surface);
     normal.push_back(unit_normal);

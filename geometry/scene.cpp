@@ -52,6 +52,7 @@ void store_ghosts(Solid& solid, GhostLayer&& g) {
   solid.mirror_node = std::move(g.mirror_node);
   solid.sight_normal = std::move(g.sight_normal);
   solid.sight_plane = std::move(g.sight_plane);
+  solid.two_faces = std::move(g.two_faces);
 }
 
 void store_nodes(Solid& solid, BodyNodes&& nodes) {

@@ -54,6 +54,7 @@ struct Solid {
   // Where the fluid sees each ghost from (dsph::Solid::sight_normal; see body_ghosts).
   std::vector<Vec> sight_normal;
   std::vector<double> sight_plane;
+  std::vector<char> two_faces; // see GhostLayer::two_faces
 
   std::size_t ghost_count() const { return ghost_position.size(); }
 };

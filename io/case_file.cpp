@@ -355,6 +355,8 @@ Case read_case(CaseReader& in, const std::filesystem::path& directory) {
   c.scheme.viscous_extension =
       named_choice(in, "scheme.viscous_extension", viscous_extensions(), "viscous extension");
   c.scheme.shifting = named_choice(in, "scheme.shifting", shifting_laws(), "shifting");
+  c.scheme.corner_continuity =
+      named_choice(in, "scheme.corner_continuity", corner_continuity_laws(), "corner continuity");
 
   for (int a = 0; a < dim; ++a) {
     if (!c.domain.periodic[a])

@@ -35,6 +35,9 @@ const std::vector<KeySpec>& case_schema() {
       {"scheme.shifting", T::text, "\"delta_plus\"", "",
        "particle shifting: delta_plus (Sun et al. 2017, the default) or none (the paper's "
        "scheme)"},
+      {"scheme.corner_continuity", T::text, "\"body\"", "",
+       "continuity's ghost velocity at ghosts within 2h of two faces (corners, thin tips): "
+       "body (the body's velocity, the default) or mirror (the free-slip mirror, the paper's)"},
       {"time.end", T::real, nullptr, "s", "end time (required)"},
       {"time.ledger_every_steps", T::integer, "10", "steps", "ledger sample interval"},
       {"time.vtu_every", T::real, nullptr, "s",

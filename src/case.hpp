@@ -48,6 +48,7 @@ struct Case {
     bool delta_renormalised = true;
     ViscousExtension viscous_extension = ViscousExtension::u0m;
     Shifting shifting = Shifting::delta_plus; // none: the paper's scheme
+    CornerContinuity corner_continuity = CornerContinuity::body; // mirror: the paper's
   } scheme;
 
   struct Time {

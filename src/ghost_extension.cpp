@@ -44,7 +44,9 @@ ExtensionCounts extend_to_ghosts(const SchemeParameters& scheme, ViscousExtensio
           ghosts.pressure[g] = p_g;
           ghosts.density[g] = rho_g;
           ghosts.volume[g] = ghosts.mass / rho_g;
-          const Vec uC = continuity_ghost_velocity(u_star, u_B, normal);
+          const bool rigid =
+              scheme.corner_continuity == CornerContinuity::body && ghosts.two_faces[g];
+          const Vec uC = rigid ? u_B : continuity_ghost_velocity(u_star, u_B, normal);
           const Vec uV = viscous_ghost_velocity(viscous, u_star, u_B, normal);
           for (int a = 0; a < dim; ++a) {
             ghosts.u_C[a][g] = uC[a];

@@ -23,6 +23,7 @@ void GhostParticles::layout(const std::vector<Solid>& solids, double ghost_mass)
   }
   mirror_distance.clear();
   given_plane.clear();
+  two_faces.clear();
   for (std::size_t k = 0; k < solids.size(); ++k) {
     const Solid& s = solids[k];
     const bool sighted = !s.sight_plane.empty();
@@ -30,6 +31,7 @@ void GhostParticles::layout(const std::vector<Solid>& solids, double ghost_mass)
       solid.push_back(static_cast<std::int32_t>(k));
       const Vec sight = sighted ? s.sight_normal[g] : s.normal[g];
       given_plane.push_back(sighted ? s.sight_plane[g] : std::nan(""));
+      two_faces.push_back(s.two_faces.empty() ? 0 : s.two_faces[g]);
       for (int a = 0; a < dim; ++a) {
         body_position[a].push_back(s.ghost_position[g][a]);
         body_normal[a].push_back(s.normal[g][a]);

@@ -5,6 +5,7 @@
 #include "equation_of_state.hpp"
 #include "kernel.hpp"
 #include "shifting.hpp"
+#include "viscous_extension.hpp"
 
 namespace dsph {
 
@@ -20,6 +21,8 @@ struct SchemeParameters {
   // Particle shifting (shifting.hpp): none is the paper's scheme.
   Shifting shifting = Shifting::none;
   ShiftingLaw shift;
+  // u_g^C at the ghosts at two faces (viscous_extension.hpp): mirror is the paper's.
+  CornerContinuity corner_continuity = CornerContinuity::mirror;
 
   // K = 2 (n + 2) of eq. (2).
   static constexpr double viscous_K = 2.0 * (dim + 2);

@@ -17,6 +17,7 @@
 #pragma once
 
 #include "kernel.hpp"
+#include "named_value.hpp"
 
 #include <vector>
 
@@ -24,10 +25,7 @@ namespace dsph {
 
 enum class Shifting { none, delta_plus };
 
-struct ShiftingName {
-  Shifting value;
-  const char* name;
-};
+using ShiftingName = NamedValue<Shifting>;
 
 inline const std::vector<ShiftingName>& shifting_laws() {
   static const std::vector<ShiftingName> table = {
@@ -38,10 +36,7 @@ inline const std::vector<ShiftingName>& shifting_laws() {
 }
 
 inline const char* shifting_name(Shifting s) {
-  for (const ShiftingName& n : shifting_laws())
-    if (n.value == s)
-      return n.name;
-  return "?";
+  return name_of(shifting_laws(), s);
 }
 
 // The coefficients of delta_plus: du_shift = -speed sum_j weight(W_ij) grad W_ij V_j.

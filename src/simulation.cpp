@@ -22,6 +22,7 @@ SchemeParameters make_scheme(const Case& c) {
   s.gravity = c.fluid.gravity;
   s.delta_renormalised = c.scheme.delta_renormalised;
   s.shifting = c.scheme.shifting;
+  s.corner_continuity = c.scheme.corner_continuity;
   if (s.shifting != Shifting::none)
     s.shift = ShiftingLaw(s.kernel, c.resolution.dx, c.reference.U);
   return s;

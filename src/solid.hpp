@@ -27,6 +27,9 @@ struct Solid {
   // the body). Empty: the default of GhostParticles::sight_planes for every ghost.
   std::vector<Vec> sight_normal;
   std::vector<double> sight_plane;
+  // 1 for a ghost at two faces (a corner, a thin tip: geometry/ splits such a lattice
+  // point into one ghost per face); empty: none is.
+  std::vector<char> two_faces;
   bool is_walls() const { return outline.empty(); }
 };
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "dimension.hpp"
+#include "named_value.hpp"
 
 #include <string>
 #include <vector>
@@ -15,10 +16,7 @@ enum class ViscousExtension {
   normal_kept,   // normal component of u* unaltered, tangential set to the body's (II-A)
 };
 
-struct ViscousExtensionName {
-  ViscousExtension value;
-  const char* name;
-};
+using ViscousExtensionName = NamedValue<ViscousExtension>;
 
 inline const std::vector<ViscousExtensionName>& viscous_extensions() {
   static const std::vector<ViscousExtensionName> table = {
@@ -51,6 +49,33 @@ inline Vec viscous_ghost_velocity(ViscousExtension e, const Vec& u_star, const V
 inline Vec continuity_ghost_velocity(const Vec& u_star, const Vec& u_B, const Vec& n) {
   const Vec relative = u_star - u_B;
   return u_B + relative - 2.0 * relative.dot(n) * n;
+}
+
+// u_g^C at a ghost within 2h of two faces (a corner, a thin tip, an end of small radius:
+// geometry/ splits such a point into one ghost per face, each seen from its face's side).
+//   body:   u_g^C = u_B, the body's own velocity (the dummy particles of the paper's
+//           refs. [12], [13]): the mirror through one face is not the flow's image where
+//           the fluid turns round the tip within a kernel support, and with it the fluid
+//           crossing a tip between its ghosts saw them move along with itself (no
+//           compression, no pressure to stop it). u_B is also the same for both ghosts of
+//           a pair, so continuity does not jump where a particle's sight passes from one
+//           to the other.
+//   mirror: the free-slip mirror through the ghost's own face, as everywhere else (the
+//           paper's scheme, which has no split ghosts of its own).
+enum class CornerContinuity { body, mirror };
+
+using CornerContinuityName = NamedValue<CornerContinuity>;
+
+inline const std::vector<CornerContinuityName>& corner_continuity_laws() {
+  static const std::vector<CornerContinuityName> table = {
+      {CornerContinuity::body, "body"},
+      {CornerContinuity::mirror, "mirror"},
+  };
+  return table;
+}
+
+inline const char* corner_continuity_name(CornerContinuity c) {
+  return name_of(corner_continuity_laws(), c);
 }
 
 } // namespace dsph

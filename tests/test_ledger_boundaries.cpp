@@ -137,6 +137,42 @@ TEST_CASE("Balance residual of the moving cylinder falls like dt^4 when the cfl 
   CHECK(balance_ratio(Shifting::none) >= 8.0);
 }
 
+namespace {
+
+// The paper's inclined ellipse (major axis 1, minor 0.4, 20 degrees) at D/dx = 16 over its
+// start: its ends, of radius 1.3 dx, hold ghosts split between the two faces.
+Case thin_end_case(CornerContinuity corner, double cfl) {
+  Case c = balance_case(Shifting::delta_plus, cfl);
+  c.resolution.dx = 1.0 / 16.0;
+  c.time.end = 1.0;
+  c.scheme.corner_continuity = corner;
+  Case::Body& b = c.bodies[0];
+  b.shape.name = "ellipse";
+  b.shape.shape = "ellipse";
+  b.shape.semi_axes = Vec(0.5, 0.2);
+  b.shape.angle_deg = 20.0;
+  b.motion.t_ramp = 1.0;
+  return c;
+}
+
+double thin_end_ratio(CornerContinuity corner) {
+  const double coarse = relative_balance_residual(thin_end_case(corner, 1.0));
+  const double fine = relative_balance_residual(thin_end_case(corner, 0.5));
+  WARN(corner_continuity_name(corner) << ": relative balance residual " << coarse << " at cfl 1, "
+                                      << fine << " at cfl 0.5: ratio " << coarse / fine);
+  return coarse / fine;
+}
+
+} // namespace
+
+TEST_CASE("Round the ellipse's thin ends the balance falls faster with the body's velocity in "
+          "continuity at their split ghosts") {
+  const double body = thin_end_ratio(CornerContinuity::body);
+  const double mirror = thin_end_ratio(CornerContinuity::mirror);
+  CHECK(body >= 8.0);
+  CHECK(mirror < 8.0);
+}
+
 TEST_CASE("Inviscid periodic box with delta = 0: E_M + E_C constant up to O(dt^4)") {
   double drift[2];
   for (int k = 0; k < 2; ++k) {

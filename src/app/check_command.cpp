@@ -49,16 +49,15 @@ int check_command(const Options& options) {
               c.reference.L / c.resolution.dx);
   std::printf("  dt = %.6g s (%s limit; acoustic %.4g, viscous %.4g, body force %.4g)\n", ts.dt,
               ts.limited_by.c_str(), ts.acoustic, ts.viscous, ts.body_force);
-  std::string extension = "?";
-  for (const ViscousExtensionName& e : viscous_extensions())
-    if (e.value == c.scheme.viscous_extension)
-      extension = e.name;
+  const std::string extension = name_of(viscous_extensions(), c.scheme.viscous_extension);
   std::printf("  p_background = %.6g Pa (%s)\n", c.fluid.p_background,
               loaded.background_pressure_given
                   ? "given in the case"
                   : ("default: " + loaded.background_pressure_why).c_str());
-  std::printf("  scheme: shifting = %s, viscous_extension = %s, delta = %.4g\n",
-              shifting_name(c.scheme.shifting), extension.c_str(), c.scheme.delta);
+  std::printf("  scheme: shifting = %s, corner_continuity = %s, viscous_extension = %s, "
+              "delta = %.4g\n",
+              shifting_name(c.scheme.shifting), corner_continuity_name(c.scheme.corner_continuity),
+              extension.c_str(), c.scheme.delta);
   if (c.trackers.enabled())
     std::printf("  trackers: %zu (spacing %.4g m, %d bands)\n", seed_trackers(c, solids).size(),
                 c.trackers.spacing, c.trackers.bands);

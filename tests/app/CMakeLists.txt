@@ -19,10 +19,13 @@ expect_status("missing case file exits 1" 1 "nope.toml: cannot open" ${app} chec
 expect_status("negative dx exits 1" 1 "resolution.dx: must be positive" ${app} run ${tg} --set resolution.dx=-0.1 --out ${work}/neg)
 expect_status("unknown option exits 1" 1 "unknown option --frobnicate" ${app} run --frobnicate)
 expect_status("check prints counts and cost" 0 "10000 fluid.*dt = .*cost" ${app} check ${tg})
-expect_status("check shows the scheme's shifting, delta_plus by default" 0 "scheme: shifting = delta_plus, viscous_extension = u0m"
+expect_status("check shows the scheme's shifting, delta_plus by default" 0 "scheme: shifting = delta_plus, corner_continuity = body, viscous_extension = u0m"
               ${app} check ${tg})
-expect_status("check shows the paper's scheme where the case names it" 0 "scheme: shifting = none, viscous_extension = u0m"
-              ${app} check ${tg} --set scheme.shifting=none)
+expect_status("check shows the paper's scheme where the case names it" 0 "scheme: shifting = none, corner_continuity = mirror, viscous_extension = u0m"
+              ${app} check ${tg} --set scheme.shifting=none --set scheme.corner_continuity=mirror)
+expect_status("an unknown corner continuity exits 1 with the known ones" 1
+              "scheme.corner_continuity.*unknown corner continuity 'free' [(]known: body, mirror[)]"
+              ${app} check ${tg} --set scheme.corner_continuity=free)
 # A case that names no background pressure gets the flow's default, and check says why;
 # one that names it keeps it.
 expect_status("check prints the default background pressure and why" 0

@@ -154,7 +154,13 @@ TEST_CASE("polygon ghosts of a square and NACA 0012 and an L shape match the bru
     });
     CHECK(keys(s.ghost_position, c, lo, dx) == expected);
     std::size_t split = 0;
+    REQUIRE(s.two_faces.size() == s.ghost_count());
     for (std::size_t g = 0; g < s.ghost_count(); ++g) {
+      // Flagged at two faces exactly when the point is one of a pair.
+      const bool paired =
+          (g > 0 && s.ghost_position[g] == s.ghost_position[g - 1]) ||
+          (g + 1 < s.ghost_count() && s.ghost_position[g] == s.ghost_position[g + 1]);
+      CHECK(bool(s.two_faces[g]) == paired);
       const Vec rg = s.ghost_position[g] + c, rs = s.surface_point[g] + c;
       const Vec m = s.mirror_node[g] + c, n = s.normal[g];
       const double depth = (rs - rg).norm();
