@@ -44,6 +44,8 @@ ExtensionCounts extend_to_ghosts(const SchemeParameters& scheme, ViscousExtensio
           ghosts.pressure[g] = p_g;
           ghosts.density[g] = rho_g;
           ghosts.volume[g] = ghosts.mass / rho_g;
+          // u_g^C (section II-A): the free-slip mirror, or at a ghost split between two
+          // faces the body's own velocity (CornerContinuity, viscous_extension.hpp).
           const bool rigid =
               scheme.corner_continuity == CornerContinuity::body && ghosts.two_faces[g];
           const Vec uC = rigid ? u_B : continuity_ghost_velocity(u_star, u_B, normal);
