@@ -47,7 +47,7 @@ struct Case {
     double cfl = 1.0; // acoustic Courant number on h / c0
     bool delta_renormalised = true;
     ViscousExtension viscous_extension = ViscousExtension::u0m;
-    Shifting shifting = Shifting::delta_plus; // none: the paper's scheme
+    Shifting shifting = Shifting::delta_plus;                    // none: the paper's scheme
     CornerContinuity corner_continuity = CornerContinuity::body; // mirror: the paper's
   } scheme;
 

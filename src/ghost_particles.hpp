@@ -22,7 +22,7 @@ struct GhostParticles {
   PerAxis<std::vector<double>> body_sight;
   std::vector<double> given_plane;
   std::vector<char> two_faces; // Solid::two_faces, 0 where the solid gives none
-  double mass = 0.0; // rho0 dx^2, as a fluid particle of the lattice
+  double mass = 0.0;           // rho0 dx^2, as a fluid particle of the lattice
 
   // At the current stage, in the world (positions wrapped into periodic axes).
   PerAxis<std::vector<double>> position, mirror, normal;

@@ -33,18 +33,17 @@ Case::Body circle(const std::string& name, const Vec& centre, double radius) {
 // tank test guards the Neumann term (5.3 % off without it). Measured, once the start's transient
 // has settled (mean over t in [1, 2]), with the lattice cut at the surface: +3.71 % at dx = 1/20
 // (R = 4 dx), +3.81 % at 1/40 (+3.87 % and +3.95 % with corner_continuity = mirror: at
-// R = 4 dx every ghost of the disc is split between two faces). The scene with a dx/2 gap round the body gave +11.4 %, +6.6 % and
-// +4.3 % at 1/80: its convergence was the gap closing. The 4 % left does not fall with dx, so
-// the force is not yet within 1 % (issue 15). The limits are the measured errors plus 0.5 % of
-// rho0 g A; the gap's scene fails both.
-// The surface pressure read at the body's nodes (surface_stress.hpp) at t = 2 is within
-// 1.09 % (dx = 1/20) and 0.31 % (1/40) of rho0 g H of rho0 g (H - y) at every node (1.49 %
-// and 1.00 % with corner_continuity = mirror; relative to the local rho0 g (H - y) that was
-// about 5 % and 3 % at the top of the disc, because the fluid's own pressure sat below the
-// hydrostatic one by 0.0140 and 0.0093 rho0 g H all through the tank, what the tank test
-// allows up to 2 %). The integral of the surface pressure round the outline is rho0 g A
-// within 1.01 % and 0.40 % (0.66 % and 0.81 % with mirror): closer than eq. (12). Its limit,
-// as eq. (12)'s, is the larger measured error plus 0.5 % of rho0 g A.
+// R = 4 dx every ghost of the disc is split between two faces). The scene with a dx/2 gap round the
+// body gave +11.4 %, +6.6 % and +4.3 % at 1/80: its convergence was the gap closing. The 4 % left
+// does not fall with dx, so the force is not yet within 1 % (issue 15). The limits are the measured
+// errors plus 0.5 % of rho0 g A; the gap's scene fails both. The surface pressure read at the
+// body's nodes (surface_stress.hpp) at t = 2 is within 1.09 % (dx = 1/20) and 0.31 % (1/40) of rho0
+// g H of rho0 g (H - y) at every node (1.49 % and 1.00 % with corner_continuity = mirror; relative
+// to the local rho0 g (H - y) that was about 5 % and 3 % at the top of the disc, because the
+// fluid's own pressure sat below the hydrostatic one by 0.0140 and 0.0093 rho0 g H all through the
+// tank, what the tank test allows up to 2 %). The integral of the surface pressure round the
+// outline is rho0 g A within 1.01 % and 0.40 % (0.66 % and 0.81 % with mirror): closer than eq.
+// (12). Its limit, as eq. (12)'s, is the larger measured error plus 0.5 % of rho0 g A.
 TEST_CASE("Buoyancy: a body at rest in the hydrostatic tank is pushed up by rho0 g A") {
   const double g = 1.0, R = 0.2, H = 1.0;
   const double buoyancy = 1.0 * g * M_PI * R * R;
