@@ -104,14 +104,16 @@ void bench_ranks(const Case& c, const geometry::Scene& scene, int threads, int s
 }
 #endif
 
-void bench_case(const std::string& case_path, long particles, int threads, int steps) {
+void bench_case(const std::string& case_path, const std::vector<std::string>& settings,
+                long particles, int threads, int steps) {
   set_thread_count(threads);
-  const io::LoadedCase probe = io::load_case(case_path);
+  const io::LoadedCase probe = io::load_case(case_path, settings);
   const Case& p = probe.data;
   const double area = p.domain.length(0) * p.domain.length(1);
   const double dx = std::sqrt(area / static_cast<double>(particles));
-  const io::LoadedCase loaded =
-      io::load_case(case_path, {"resolution.D_over_dx=" + std::to_string(p.reference.L / dx)});
+  std::vector<std::string> resolved = settings;
+  resolved.push_back("resolution.D_over_dx=" + std::to_string(p.reference.L / dx));
+  const io::LoadedCase loaded = io::load_case(case_path, resolved);
   const Case& c = loaded.data;
   const geometry::Scene scene = geometry::build_scene(c);
 #if DELTASPH_MPI

@@ -23,12 +23,15 @@ using namespace dsph;
 namespace {
 
 void usage() {
-  std::fputs("usage: deltasph-bench [--case CASE.toml] [--particles N] [--threads T] [--repeat R]\n"
+  std::fputs("usage: deltasph-bench [--case CASE.toml [--set KEY=VALUE]...] [--particles N]\n"
+             "                      [--threads T] [--repeat R]\n"
              "  times the delta-SPH right-hand side (both passes over the neighbours and\n"
              "  the ledger powers) on a perturbed periodic lattice of about N particles;\n"
              "  with --case, R whole steps of the case (fluid, ghost extension, trackers,\n"
              "  ledger) at the resolution that gives about N fluid particles, with the\n"
-             "  share of each phase; without --threads it runs with 1 and with 2 threads.\n"
+             "  share of each phase; --set changes a key of the case as `deltasph run --set`\n"
+             "  does (e.g. --set scheme.shifting=delta_plus); without --threads it runs\n"
+             "  with 1 and with 2 threads.\n"
              "  Under mpirun, --case steps are cut among the ranks: the whole run's and\n"
              "  each rank's updates/s, halo bytes and messages a stage and the imbalance.\n",
              stderr);
@@ -76,10 +79,13 @@ int main(int argc, char** argv) {
   int threads = 0;
   int repeat = 0;
   std::string case_path;
+  std::vector<std::string> settings;
   for (int k = 1; k < argc; ++k) {
     const std::string a = argv[k];
     if (a == "--case" && k + 1 < argc) {
       case_path = argv[++k];
+    } else if (a == "--set" && k + 1 < argc) {
+      settings.push_back(argv[++k]);
     } else if ((a == "--particles" || a == "--threads" || a == "--repeat") && k + 1 < argc) {
       const long v = std::atol(argv[++k]);
       if (v < 1) {
@@ -97,6 +103,10 @@ int main(int argc, char** argv) {
       return a == "--help" || a == "-h" ? 0 : 1;
     }
   }
+  if (!settings.empty() && case_path.empty()) {
+    usage();
+    return 1;
+  }
   if (repeat == 0)
     repeat = static_cast<int>(std::max(3L, (case_path.empty() ? 2000000L : 500000L) / particles));
   try {
@@ -106,7 +116,7 @@ int main(int argc, char** argv) {
       if (case_path.empty())
         bench_lattice(particles, t, repeat);
       else
-        dsph::bench::bench_case(case_path, particles, t, repeat);
+        dsph::bench::bench_case(case_path, settings, particles, t, repeat);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "deltasph-bench: %s\n", e.what());

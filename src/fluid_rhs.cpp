@@ -38,6 +38,48 @@ struct ParticleSums {
   Vec viscous_force = Vec::Zero();
 };
 
+// What the pair terms read of the fluid particles.
+struct FluidPairInputs {
+  WendlandC2 kernel;
+  double K;
+  const double *ux, *uy, *rho, *p, *V, *grad_x, *grad_y;
+};
+
+// The sums of particle i over its fluid neighbours (eq. 1-2), in local scalars: held in
+// registers from one neighbour to the next, where a struct's members were kept in
+// memory. Without the renormalised gradient (Renormalised false) psi_ji is the plain
+// density difference.
+template <bool Renormalised>
+ParticleSums fluid_pair_sums(const FluidPairInputs& in, std::int32_t i, const NeighbourList& nb) {
+  const WendlandC2 kernel = in.kernel;
+  const double K = in.K;
+  const Vec ui(in.ux[i], in.uy[i]);
+  const double rho_i = in.rho[i], p_i = in.p[i];
+  const Vec grad_i = Renormalised ? Vec(in.grad_x[i], in.grad_y[i]) : Vec::Zero();
+  double divergence = 0.0, diffusion = 0.0, dissipation = 0.0;
+  Vec pressure_force = Vec::Zero(), viscous_force = Vec::Zero();
+  const std::int32_t* slot = nb.slot.data();
+  for (std::size_t k = 0; k < nb.size; ++k) {
+    const std::int32_t s = slot[k];
+    const std::int32_t j = nb.j[s];
+    const Vec r_ij(nb.dx[s], nb.dy[s]);
+    const double r2 = nb.r2[s];
+    const double F = kernel.gradient_factor(std::sqrt(r2));
+    const double Vj = in.V[j];
+    const Vec gradW = F * r_ij;
+    const Vec u_ji = Vec(in.ux[j], in.uy[j]) - ui;
+    const double u_dot_grad = divergence_term(u_ji, gradW);
+    divergence += u_dot_grad * Vj;
+    const Vec grad_j = Renormalised ? Vec(in.grad_x[j], in.grad_y[j]) : Vec::Zero();
+    diffusion += delta_psi(rho_i, in.rho[j], grad_i, grad_j, r_ij) * delta_weight(F) * Vj;
+    pressure_force += ((p_i + in.p[j]) * Vj) * gradW;
+    const double pi_ij = viscous_pi(K, u_ji, r_ij, r2);
+    viscous_force += (pi_ij * Vj) * gradW;
+    dissipation += pi_ij * u_dot_grad * Vj;
+  }
+  return ParticleSums{divergence, diffusion, dissipation, pressure_force, viscous_force};
+}
+
 } // namespace
 
 std::size_t fluid_rhs_slots(std::size_t solid_count) {
@@ -62,39 +104,23 @@ std::vector<double> fluid_rhs_partials(const SchemeParameters& scheme, const Nei
   const double K = SchemeParameters::viscous_K;
   const double mu = scheme.mu;
   const double delta_coefficient = scheme.delta * scheme.kernel.h() * scheme.eos.c0;
-  const double renormalised = scheme.delta_renormalised ? 1.0 : 0.0;
+  const bool renormalised = scheme.delta_renormalised;
   const Vec g = scheme.gravity;
   const bool shifting = scheme.shifting != Shifting::none;
   const double* shift_x = shifting ? fields.shift_velocity[0].data() : nullptr;
   const double* shift_y = shifting ? fields.shift_velocity[1].data() : nullptr;
   const std::size_t slots = fluid_rhs_slots(solid_count);
+  const FluidPairInputs pair_inputs{kernel, K, ux, uy, rho, p, V, grad_x, grad_y};
 
   return tile_partials(
       grid, r, ghost_points, lists, NeighbourLists::Use::replay, slots, home,
       [&](std::int32_t i, const NeighbourList& fluid, const NeighbourList& ghost, double* power) {
         const Vec ui(ux[i], uy[i]);
         const double rho_i = rho[i], p_i = p[i], V_i = V[i];
-        const Vec grad_i = renormalised * Vec(grad_x[i], grad_y[i]);
+        const Vec grad_i = renormalised ? Vec(grad_x[i], grad_y[i]) : Vec::Zero();
         const Vec shift = shifting ? Vec(shift_x[i], shift_y[i]) : Vec::Zero();
-        ParticleSums sum;
-        for (std::size_t k = 0; k < fluid.size; ++k) {
-          const std::int32_t s = fluid.slot[k];
-          const std::int32_t j = fluid.j[s];
-          const Vec r_ij(fluid.dx[s], fluid.dy[s]);
-          const double r2 = fluid.r2[s];
-          const double F = kernel.gradient_factor(std::sqrt(r2));
-          const double Vj = V[j];
-          const Vec gradW = F * r_ij;
-          const Vec u_ji = Vec(ux[j], uy[j]) - ui;
-          const double u_dot_grad = divergence_term(u_ji, gradW);
-          sum.divergence += u_dot_grad * Vj;
-          const Vec grad_j = renormalised * Vec(grad_x[j], grad_y[j]);
-          sum.diffusion += delta_psi(rho_i, rho[j], grad_i, grad_j, r_ij) * delta_weight(F) * Vj;
-          sum.pressure_force += ((p_i + p[j]) * Vj) * gradW;
-          const double pi_ij = viscous_pi(K, u_ji, r_ij, r2);
-          sum.viscous_force += (pi_ij * Vj) * gradW;
-          sum.dissipation += pi_ij * u_dot_grad * Vj;
-        }
+        ParticleSums sum = renormalised ? fluid_pair_sums<true>(pair_inputs, i, fluid)
+                                        : fluid_pair_sums<false>(pair_inputs, i, fluid);
         // Ghost neighbours: u_g^C in continuity, p_g in the pressure term, u_g^V in the
         // viscous term (section II-A). A ghost carries no density gradient of its own, so
         // psi_ji uses <grad rho>_i alone, which keeps D_i exact for linear density fields.
