@@ -2,6 +2,8 @@
 // for the shifting velocity when the scheme shifts.
 #include "density_gradient.hpp"
 
+#include "neighbour_lanes.hpp"
+
 #include <Eigen/LU>
 #include <cmath>
 
@@ -17,39 +19,42 @@ Vec renormalise(const Mat& moment, const Vec& raw) {
 namespace {
 
 // One particle's sums over its neighbours, in locals (not through references, which
-// would keep them in memory from one neighbour to the next): the moment
-// sum grad W (x) r_ji V_j, the raw sum (rho_j - rho_i) grad W V_j and, when shifting,
-// sum_j [1 + R (W_ij / W(dx))^4] grad_i W_ij V_j.
+// would keep them in memory from one neighbour to the next), lane_width neighbours at a
+// time (lanes.hpp): the moment sum grad W (x) r_ji V_j, the raw sum
+// (rho_j - rho_i) grad W V_j and, when shifting, sum_j [1 + R (W_ij / W(dx))^4]
+// grad_i W_ij V_j.
 struct GradientSums {
-  double m00 = 0.0, m10 = 0.0, m01 = 0.0, m11 = 0.0;
-  double raw_x = 0.0, raw_y = 0.0;
-  double shift_x = 0.0, shift_y = 0.0;
+  Lanes m00{}, m10{}, m01{}, m11{};
+  Lanes raw_x{}, raw_y{};
+  Lanes shift_x{}, shift_y{};
 };
 
 // Adds the neighbours in `nb` to `sums`, each pair's distance and kernel factor taken
-// once for the gradient and the shift.
+// once for the gradient and the shift. The last block's unused lanes carry a neighbour
+// of zero volume at r = h, which adds zeros.
 template <bool Shift>
 void add_neighbours(const WendlandC2& kernel, const ShiftingLaw& law, const NeighbourList& nb,
                     const double* rho, const double* V, double rho_i, GradientSums& sums) {
   GradientSums a = sums;
-  const std::int32_t* slot = nb.slot.data();
-  for (std::size_t k = 0; k < nb.size; ++k) {
-    const std::int32_t s = slot[k];
-    const std::int32_t j = nb.j[s];
-    const double ex = nb.dx[s], ey = nb.dy[s];
-    const double r = std::sqrt(nb.r2[s]);
-    const double F = kernel.gradient_factor(r);
-    const double FV = F * V[j];
-    const double wx = FV * ex, wy = FV * ey;
+  const double h2 = kernel.h() * kernel.h();
+  for (std::size_t k = 0; k < nb.size; k += lane_width) {
+    const NeighbourLanes n(nb, k, h2);
+    const Lanes &ex = n.ex, &ey = n.ey, &r2 = n.r2;
+    const Lanes Vj = n.volume(V);
+    const Lanes rhoj = n.of(rho);
+    const Lanes r = lanes_sqrt(r2);
+    const Lanes F = kernel.gradient_factor_within(r);
+    const Lanes FV = F * Vj;
+    const Lanes wx = FV * ex, wy = FV * ey;
     a.m00 -= wx * ex;
     a.m10 -= wy * ex;
     a.m01 -= wx * ey;
     a.m11 -= wy * ey;
-    const double drho = rho[j] - rho_i;
+    const Lanes drho = rhoj - rho_i;
     a.raw_x += drho * wx;
     a.raw_y += drho * wy;
     if constexpr (Shift) {
-      const double w = law.weight(kernel.value(r)) * F * V[j];
+      const Lanes w = law.weight(kernel.value_within(r)) * F * Vj;
       a.shift_x += w * ex;
       a.shift_y += w * ey;
     }
@@ -82,16 +87,17 @@ void compute_density_gradient(const SchemeParameters& scheme, const NeighbourGri
           add_neighbours<true>(kernel, scheme.shift, fluid, rho, V, rho[i], sums);
           add_neighbours<true>(kernel, scheme.shift, ghost, ghosts.density.data(),
                                ghosts.volume.data(), rho[i], sums);
-          shift_x[i] = -scheme.shift.speed * sums.shift_x;
-          shift_y[i] = -scheme.shift.speed * sums.shift_y;
+          shift_x[i] = -scheme.shift.speed * lanes_sum(sums.shift_x);
+          shift_y[i] = -scheme.shift.speed * lanes_sum(sums.shift_y);
         } else {
           add_neighbours<false>(kernel, scheme.shift, fluid, rho, V, rho[i], sums);
           add_neighbours<false>(kernel, scheme.shift, ghost, ghosts.density.data(),
                                 ghosts.volume.data(), rho[i], sums);
         }
         Mat moment;
-        moment << sums.m00, sums.m01, sums.m10, sums.m11;
-        const Vec g = renormalise(moment, Vec(sums.raw_x, sums.raw_y));
+        moment << lanes_sum(sums.m00), lanes_sum(sums.m01), lanes_sum(sums.m10),
+            lanes_sum(sums.m11);
+        const Vec g = renormalise(moment, Vec(lanes_sum(sums.raw_x), lanes_sum(sums.raw_y)));
         grad_x[i] = g[0];
         grad_y[i] = g[1];
       });

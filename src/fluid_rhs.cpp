@@ -3,6 +3,7 @@
 // momentum and delta terms, and of its share of every ledger power.
 #include "fluid_rhs.hpp"
 
+#include "neighbour_lanes.hpp"
 #include "pair_terms.hpp"
 
 #include <cmath>
@@ -45,39 +46,44 @@ struct FluidPairInputs {
   const double *ux, *uy, *rho, *p, *V, *grad_x, *grad_y;
 };
 
-// The sums of particle i over its fluid neighbours (eq. 1-2), in local scalars: held in
-// registers from one neighbour to the next, where a struct's members were kept in
-// memory. Without the renormalised gradient (Renormalised false) psi_ji is the plain
-// density difference.
+// The sums of particle i over its fluid neighbours (eq. 1-2), lane_width neighbours at a
+// time (lanes.hpp): each lane sums every lane_width-th neighbour, the lanes are added in
+// a fixed order at the end. The last block's unused lanes carry a neighbour of zero
+// volume at r = h, which adds zeros. Without the renormalised gradient (Renormalised
+// false) psi_ji is the plain density difference.
 template <bool Renormalised>
 ParticleSums fluid_pair_sums(const FluidPairInputs& in, std::int32_t i, const NeighbourList& nb) {
   const WendlandC2 kernel = in.kernel;
-  const double K = in.K;
-  const Vec ui(in.ux[i], in.uy[i]);
-  const double rho_i = in.rho[i], p_i = in.p[i];
-  const Vec grad_i = Renormalised ? Vec(in.grad_x[i], in.grad_y[i]) : Vec::Zero();
-  double divergence = 0.0, diffusion = 0.0, dissipation = 0.0;
-  Vec pressure_force = Vec::Zero(), viscous_force = Vec::Zero();
-  const std::int32_t* slot = nb.slot.data();
-  for (std::size_t k = 0; k < nb.size; ++k) {
-    const std::int32_t s = slot[k];
-    const std::int32_t j = nb.j[s];
-    const Vec r_ij(nb.dx[s], nb.dy[s]);
-    const double r2 = nb.r2[s];
-    const double F = kernel.gradient_factor(std::sqrt(r2));
-    const double Vj = in.V[j];
-    const Vec gradW = F * r_ij;
-    const Vec u_ji = Vec(in.ux[j], in.uy[j]) - ui;
-    const double u_dot_grad = divergence_term(u_ji, gradW);
+  const double minus_K = -in.K;
+  const double uix = in.ux[i], uiy = in.uy[i], rho_i = in.rho[i], p_i = in.p[i];
+  const double gix = Renormalised ? in.grad_x[i] : 0.0;
+  const double giy = Renormalised ? in.grad_y[i] : 0.0;
+  Lanes divergence{}, diffusion{}, dissipation{}, pfx{}, pfy{}, vfx{}, vfy{};
+  for (std::size_t k = 0; k < nb.size; k += lane_width) {
+    const NeighbourLanes n(nb, k, kernel.h() * kernel.h());
+    const Lanes &ex = n.ex, &ey = n.ey, &r2 = n.r2;
+    const Lanes Vj = n.volume(in.V);
+    const Lanes uxj = n.of(in.ux), uyj = n.of(in.uy), rhoj = n.of(in.rho), pj = n.of(in.p);
+    const Lanes gxj = Renormalised ? n.of(in.grad_x) : Lanes{};
+    const Lanes gyj = Renormalised ? n.of(in.grad_y) : Lanes{};
+    const Lanes F = kernel.gradient_factor_within(lanes_sqrt(r2));
+    const Lanes gWx = F * ex, gWy = F * ey;
+    const Lanes u_jix = uxj - uix, u_jiy = uyj - uiy;
+    const Lanes u_dot_grad = u_jix * gWx + u_jiy * gWy; // divergence_term
     divergence += u_dot_grad * Vj;
-    const Vec grad_j = Renormalised ? Vec(in.grad_x[j], in.grad_y[j]) : Vec::Zero();
-    diffusion += delta_psi(rho_i, in.rho[j], grad_i, grad_j, r_ij) * delta_weight(F) * Vj;
-    pressure_force += ((p_i + in.p[j]) * Vj) * gradW;
-    const double pi_ij = viscous_pi(K, u_ji, r_ij, r2);
-    viscous_force += (pi_ij * Vj) * gradW;
+    const Lanes psi = (rhoj - rho_i) + 0.5 * ((gxj + gix) * ex + (gyj + giy) * ey); // delta_psi
+    diffusion += psi * (-2.0 * F) * Vj;                                             // delta_weight
+    const Lanes pV = (p_i + pj) * Vj;
+    pfx += pV * gWx;
+    pfy += pV * gWy;
+    const Lanes pi_ij = minus_K * (u_jix * ex + u_jiy * ey) / r2; // viscous_pi
+    const Lanes piV = pi_ij * Vj;
+    vfx += piV * gWx;
+    vfy += piV * gWy;
     dissipation += pi_ij * u_dot_grad * Vj;
   }
-  return ParticleSums{divergence, diffusion, dissipation, pressure_force, viscous_force};
+  return ParticleSums{lanes_sum(divergence), lanes_sum(diffusion), lanes_sum(dissipation),
+                      Vec(lanes_sum(pfx), lanes_sum(pfy)), Vec(lanes_sum(vfx), lanes_sum(vfy))};
 }
 
 } // namespace

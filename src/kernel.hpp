@@ -41,6 +41,22 @@ public:
     return -5.0 * alpha_ * inv_h_ * inv_h_ * a * a * a;
   }
 
+  // value for distances within the support (q <= 2), without the test: for a double or
+  // for Lanes of distances (lanes.hpp), the same bits as value.
+  template <class T> T value_within(T r) const {
+    const T q = r * inv_h_;
+    const T a = 1.0 - 0.5 * q;
+    const T a2 = a * a;
+    return alpha_ * a2 * a2 * (1.0 + 2.0 * q);
+  }
+
+  // gradient_factor for distances within the support (q <= 2), without the test: for
+  // a double or for Lanes of distances (lanes.hpp), the same bits as gradient_factor.
+  template <class T> T gradient_factor_within(T r) const {
+    const T a = 1.0 - 0.5 * (r * inv_h_);
+    return -5.0 * alpha_ * inv_h_ * inv_h_ * a * a * a;
+  }
+
 private:
   double h_;
   double inv_h_;

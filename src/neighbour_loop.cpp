@@ -1,6 +1,12 @@
 // Gathering a block of cells and filtering it down to the neighbours of a point.
 #include "neighbour_loop.hpp"
 
+#include <algorithm>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace dsph {
 
 namespace {
@@ -17,6 +23,54 @@ void displacements(double xi, double yi, const double* __restrict bx, const doub
   }
 }
 
+// The bits of the slots k of [0, m) that are neighbours: 0 < t2[k] < support2 and, with
+// Sided, ex[k] nx[k] + ey[k] ny[k] > c[k]; one word per 64 slots. With SSE2 two slots
+// are tested at once, so the arrays are read up to the next even slot (padded).
+template <bool Sided>
+void hit_mask(std::size_t m, double support2, const double* t2, const double* ex, const double* ey,
+              const double* nx, const double* ny, const double* c, std::uint64_t* mask) {
+  for (std::size_t base = 0, w = 0; base < m; base += 64, ++w) {
+    const std::size_t count = std::min<std::size_t>(64, m - base);
+    std::uint64_t bits = 0;
+#if defined(__SSE2__)
+    const __m128d s2 = _mm_set1_pd(support2);
+    const __m128d zero = _mm_setzero_pd();
+    for (std::size_t b = 0; b < count; b += 2) {
+      const std::size_t k = base + b;
+      const __m128d r2 = _mm_loadu_pd(t2 + k);
+      __m128d in = _mm_and_pd(_mm_cmplt_pd(r2, s2), _mm_cmpgt_pd(r2, zero));
+      if constexpr (Sided) {
+        const __m128d side = _mm_add_pd(_mm_mul_pd(_mm_loadu_pd(ex + k), _mm_loadu_pd(nx + k)),
+                                        _mm_mul_pd(_mm_loadu_pd(ey + k), _mm_loadu_pd(ny + k)));
+        in = _mm_and_pd(in, _mm_cmpgt_pd(side, _mm_loadu_pd(c + k)));
+      }
+      bits |= static_cast<std::uint64_t>(_mm_movemask_pd(in)) << b;
+    }
+    if (count < 64)
+      bits &= (std::uint64_t{1} << count) - 1;
+#else
+    for (std::size_t b = 0; b < count; ++b) {
+      const std::size_t k = base + b;
+      bool in = t2[k] < support2 && t2[k] > 0.0;
+      if constexpr (Sided)
+        in = in && ex[k] * nx[k] + ey[k] * ny[k] > c[k];
+      bits |= static_cast<std::uint64_t>(in) << b;
+    }
+#endif
+    mask[w] = bits;
+  }
+}
+
+// The slots of the set bits of `mask`, ascending, into `slot`; returns their number.
+std::size_t slots_of(const std::uint64_t* mask, std::size_t words, std::int32_t* slot) {
+  std::size_t n = 0;
+  for (std::size_t w = 0; w < words; ++w)
+    for (std::uint64_t bits = mask[w]; bits != 0; bits &= bits - 1)
+      slot[n++] =
+          static_cast<std::int32_t>(64 * w + static_cast<std::size_t>(__builtin_ctzll(bits)));
+  return n;
+}
+
 } // namespace
 
 void CellBlock::gather(const NeighbourGrid& grid, int cell, const PerAxis<const double*>& r,
@@ -29,8 +83,8 @@ void CellBlock::gather(const NeighbourGrid& grid, int cell, const PerAxis<const 
     if (first == last)
       return;
     const std::size_t need = size + static_cast<std::size_t>(last - first);
-    if (index.size() < need) {
-      const std::size_t cap = 2 * need;
+    if (index.size() < need + 1) { // one slot spare: hit_mask reads slots in pairs
+      const std::size_t cap = 2 * need + 2;
       index.resize(cap);
       x.resize(cap);
       y.resize(cap);
@@ -66,13 +120,15 @@ void CellBlock::gather(const NeighbourGrid& grid, int cell, const PerAxis<const 
 }
 
 void CellBlock::make_room(NeighbourList& out) const {
-  if (dx.size() < size) {
-    dx.resize(size);
-    dy.resize(size);
-    r2.resize(size);
+  if (dx.size() < size + 1) { // one slot spare: hit_mask reads slots in pairs
+    dx.resize(size + 1);
+    dy.resize(size + 1);
+    r2.resize(size + 1);
   }
   if (out.slot.size() < size)
     out.slot.resize(size);
+  if (out.mask.size() < mask_words())
+    out.mask.resize(mask_words());
   out.j = index.data();
   out.dx = dx.data();
   out.dy = dy.data();
@@ -89,40 +145,18 @@ void CellBlock::neighbours_of(double xi, double yi, double support2, NeighbourLi
                   dy.data(), r2.data());
     begin = run.end;
   }
-  const std::size_t m = size;
-  const double* __restrict t2 = r2.data();
-  std::int32_t* __restrict slot = out.slot.data();
-  std::size_t n = 0;
-  if (sided) {
-    const double* __restrict ex = dx.data();
-    const double* __restrict ey = dy.data();
-    const double* __restrict nx = normal_x.data();
-    const double* __restrict ny = normal_y.data();
-    const double* __restrict c = plane.data();
-    for (std::size_t k = 0; k < m; ++k) {
-      slot[n] = static_cast<std::int32_t>(k);
-      n += (t2[k] < support2) & (t2[k] > 0.0) & (ex[k] * nx[k] + ey[k] * ny[k] > c[k]);
-    }
-  } else {
-    for (std::size_t k = 0; k < m; ++k) {
-      slot[n] = static_cast<std::int32_t>(k);
-      n += (t2[k] < support2) & (t2[k] > 0.0);
-    }
-  }
-  out.size = n;
+  // Then one bit per slot, and the slots of the bits: the list in ascending slots.
+  if (sided)
+    hit_mask<true>(size, support2, r2.data(), dx.data(), dy.data(), normal_x.data(),
+                   normal_y.data(), plane.data(), out.mask.data());
+  else
+    hit_mask<false>(size, support2, r2.data(), nullptr, nullptr, nullptr, nullptr, nullptr,
+                    out.mask.data());
+  out.size = slots_of(out.mask.data(), mask_words(), out.slot.data());
 }
 
 void CellBlock::mark(const NeighbourList& list, std::size_t words, std::uint64_t* mask) {
-  // The slots ascend: each word is built in a register and stored once.
-  const std::int32_t* slot = list.slot.data();
-  std::size_t k = 0;
-  for (std::size_t w = 0; w < words; ++w) {
-    std::uint64_t bits = 0;
-    const auto end = static_cast<std::int32_t>(64 * (w + 1));
-    for (; k < list.size && slot[k] < end; ++k)
-      bits |= std::uint64_t{1} << (slot[k] % 64);
-    mask[w] = bits;
-  }
+  std::copy_n(list.mask.data(), words, mask);
 }
 
 void CellBlock::listed_neighbours(double xi, double yi, const std::uint64_t* mask,

@@ -18,6 +18,7 @@ namespace dsph {
 // neighbour, s = slot[n], its index is j[s] and r_ij = r_i - r_j is (dx[s], dy[s]).
 struct NeighbourList {
   std::vector<std::int32_t> slot;
+  std::vector<std::uint64_t> mask; // one bit per slot of the block (neighbours_of only)
   std::size_t size = 0;
   const std::int32_t* j = nullptr;
   const double* dx = nullptr;
@@ -55,7 +56,8 @@ struct CellBlock {
   }
   // The 64-bit words of a mask with one bit per slot of this block.
   std::size_t mask_words() const { return (size + 63) / 64; }
-  // Sets the bits of the list's slots in `mask` (mask_words() words).
+  // Sets the bits of the list's slots in `mask` (mask_words() words); the list must come
+  // from neighbours_of on this block.
   static void mark(const NeighbourList& list, std::size_t words, std::uint64_t* mask);
   // Fills the neighbours of (xi, yi) from the mask of slots neighbours_of found for
   // it: the same list with the same displacements, bit for bit, without the search.

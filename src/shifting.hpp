@@ -49,9 +49,10 @@ struct ShiftingLaw {
   ShiftingLaw(const WendlandC2& kernel, double dx, double U)
       : speed(beta * kernel.h() * U), inverse_W_dx(1.0 / kernel.value(dx)) {}
   // 1 + R (W / W(dx))^4: stronger between particles closer than dx (anti-clustering).
-  double weight(double W) const {
-    const double q = W * inverse_W_dx;
-    const double q2 = q * q;
+  // For a double or for Lanes of kernel values (lanes.hpp).
+  template <class T> T weight(T W) const {
+    const T q = W * inverse_W_dx;
+    const T q2 = q * q;
     return 1.0 + R * q2 * q2;
   }
 };

@@ -22,7 +22,8 @@ TEST_CASE("Regression: the cylinder at D/dx = 10 to tU/D = 3 gives the stored le
     sim.step();
   const LedgerRow row = sim.current_row();
   const BoundaryPowers& b = row.powers.boundary;
-  // Stored from this build (GCC 12, -O3 -march=x86-64-v2 -ffp-contract=off), bitwise
+  // Stored from a build (GCC 12, -O3 -march=x86-64-v2 -ffp-contract=off) that summed
+  // pairs one neighbour at a time; in 2 lanes (lanes.hpp) they stay within 1e-9. Bitwise
   // the same for any thread count. A change to the scheme changes them: check the
   // change's physics, then store the new values here with the reason in the commit.
   const double tolerance = 1e-9; // relative; round-off drift only
@@ -98,15 +99,21 @@ TEST_CASE("The ellipse at D/dx = 16 to tU/D = 25: no work after the stop, Ps_V d
   // as a check of the ledger's columns, not of the physics).
   CHECK(Pbf_V_cruise > 0.05);
   CHECK(largest_Pbf_V_after_stop == 0.0);
-  // The cruising drag and lift of the inclined ellipse, stored from this build: 3 % is
-  // far above the round-off of another compiler and below a 10 % change of the boundary.
-  // With the lattice cut at the surface and the ghosts split at the tips (whose radius
-  // is 1.3 dx here) they moved from 0.669 and 0.413 (dx/2 gap, no split): the tips are
-  // under-resolved and fluid still gets into them, so these forces are not converged.
-  CHECK(Cd_cruise == Approx(0.587178).epsilon(0.03));
-  CHECK(Cl_cruise == Approx(0.468972).epsilon(0.03));
-  // Measured: 0.082 over [19, 20], 0.0062 over [24, 25] (13 times less); 0.016 cruising.
-  CHECK(Ps_V_late < 0.2 * Ps_V_early);
+  // The cruising drag and lift of the inclined ellipse. With the lattice cut at the
+  // surface and the ghosts split at the tips (whose radius is 1.3 dx here) they moved
+  // from 0.669 and 0.413 (dx/2 gap, no split): the tips are under-resolved and fluid
+  // still gets into them, one particle at a time, so these forces are not converged,
+  // and the flow carries round-off into them: the same scheme summed in three orders
+  // (neighbour by neighbour, as before 2026-12-18; in 2 lanes, this build; in 4 lanes,
+  // -DDELTASPH_LANES=4) gave Cd 0.587, 0.604, 0.581 and Cl 0.469, 0.493, 0.513. The
+  // checks take the three's mean and 1.5 times the largest departure from it (2.2 % and
+  // 4.6 %): they catch a change of the boundary of 10 % in Cl, not a change of compiler.
+  CHECK(Cd_cruise == Approx(0.5909).epsilon(0.034));
+  CHECK(Cl_cruise == Approx(0.4917).epsilon(0.07));
+  // Measured over [19, 20] and [24, 25]: 0.0379 and 0.0050 (7.5 times less) summed one
+  // neighbour at a time, 0.0408 and 0.0082 (5.0) in 2 lanes, 0.0386 and 0.0047 (8.3) in 4;
+  // 0.025 cruising.
+  CHECK(Ps_V_late < Ps_V_early / 3.0);
   CHECK(sim.max_relative_identity_residual() < 1e-10);
   CHECK(sim.max_relative_eq17_residual() < 1e-10);
 }
