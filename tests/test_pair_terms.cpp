@@ -142,3 +142,79 @@ TEST_CASE("The renormalised gradient of a linear field is exact, boundary partic
   }
   CHECK(worst < 1e-11);
 }
+
+// The passes sum two neighbours at a time in lanes (lanes.hpp), in their own order; here
+// every pair of a disordered periodic box is summed one at a time, over all particles,
+// with the pair terms above: the density gradient (with the shifting sum) and eq. (1).
+TEST_CASE("The pair loops in lanes give the sums over every pair, one pair at a time") {
+  const Shifting shifting = GENERATE(Shifting::none, Shifting::delta_plus);
+  Case c = periodic_box(1.0 / 24);
+  c.scheme.shifting = shifting;
+  Simulation sim(c, random_state(c, 9));
+  std::vector<double> dydt;
+  sim.derivative(dydt);
+  const StateView<const double> d(sim.layout(), dydt.data());
+  const StateView<const double> y = sim.state();
+  const FluidFields& f = sim.fluid_fields();
+  const SchemeParameters& s = sim.scheme();
+  const WendlandC2& W = s.kernel;
+  const std::size_t n = sim.fluid_count();
+  const double support2 = W.support() * W.support();
+  const double delta_coefficient = s.delta * W.h() * s.eos.c0;
+  double worst_gradient = 0, worst_shift = 0, worst_du = 0, worst_drho = 0;
+  double scale_gradient = 0, scale_shift = 0, scale_du = 0, scale_drho = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec ri(y.r[0][i], y.r[1][i]), ui(y.u[0][i], y.u[1][i]);
+    const Vec grad_i(f.density_gradient[0][i], f.density_gradient[1][i]);
+    Mat moment = Mat::Zero();
+    Vec raw = Vec::Zero(), shift = Vec::Zero(), pressure = Vec::Zero(), viscous = Vec::Zero();
+    double divergence = 0, diffusion = 0;
+    for (std::size_t j = 0; j < n; ++j) {
+      const Vec r_ij(c.domain.displacement(0, ri[0], y.r[0][j]),
+                     c.domain.displacement(1, ri[1], y.r[1][j]));
+      const double r2 = r_ij.squaredNorm();
+      if (!(r2 < support2 && r2 > 0.0))
+        continue;
+      const double r = std::sqrt(r2), Vj = f.volume[j];
+      const Vec gradW = W.gradient_factor(r) * r_ij;
+      moment -= (gradW * Vj) * r_ij.transpose();
+      raw += (y.rho[j] - y.rho[i]) * gradW * Vj;
+      shift += s.shift.weight(W.value(r)) * gradW * Vj;
+      const Vec u_ji = Vec(y.u[0][j], y.u[1][j]) - ui;
+      const Vec grad_j(f.density_gradient[0][j], f.density_gradient[1][j]);
+      divergence += divergence_term(u_ji, gradW) * Vj;
+      diffusion += delta_psi(y.rho[i], y.rho[j], grad_i, grad_j, r_ij) *
+                   delta_weight(W.gradient_factor(r)) * Vj;
+      pressure += (f.pressure[i] + f.pressure[j]) * Vj * gradW;
+      viscous += viscous_pi(SchemeParameters::viscous_K, u_ji, r_ij, r2) * Vj * gradW;
+    }
+    const Vec gradient = renormalise(moment, raw);
+    const Vec du = (-pressure + s.mu * viscous) / y.rho[i];
+    const double drho = -y.rho[i] * divergence + delta_coefficient * diffusion;
+    worst_gradient = std::max(worst_gradient, (gradient - grad_i).norm());
+    scale_gradient = std::max(scale_gradient, gradient.norm());
+    worst_du = std::max(worst_du, (du - Vec(d.u[0][i], d.u[1][i])).norm());
+    scale_du = std::max(scale_du, du.norm());
+    worst_drho = std::max(worst_drho, std::abs(drho - d.rho[i]));
+    scale_drho = std::max(scale_drho, std::abs(drho));
+    if (shifting != Shifting::none) {
+      const Vec du_shift = -s.shift.speed * shift;
+      const Vec moved(d.r[0][i] - ui[0], d.r[1][i] - ui[1]);
+      worst_shift = std::max(worst_shift, (du_shift - moved).norm());
+      scale_shift = std::max(scale_shift, du_shift.norm());
+    } else {
+      CHECK(d.r[0][i] == ui[0]);
+    }
+  }
+  INFO("largest differences (relative to the largest value): gradient "
+       << worst_gradient / scale_gradient << ", du/dt " << worst_du / scale_du << ", drho/dt "
+       << worst_drho / scale_drho << ", du_shift " << worst_shift / std::max(scale_shift, 1e-300));
+  CHECK(scale_du > 1.0);
+  CHECK(worst_gradient < 1e-12 * scale_gradient);
+  CHECK(worst_du < 1e-12 * scale_du);
+  CHECK(worst_drho < 1e-12 * scale_drho);
+  if (shifting != Shifting::none) {
+    CHECK(scale_shift > 0.0);
+    CHECK(worst_shift < 1e-12 * scale_shift);
+  }
+}
