@@ -58,9 +58,10 @@ ParticleSums fluid_pair_sums(const FluidPairInputs& in, std::int32_t i, const Ne
   const double uix = in.ux[i], uiy = in.uy[i], rho_i = in.rho[i], p_i = in.p[i];
   const double gix = Renormalised ? in.grad_x[i] : 0.0;
   const double giy = Renormalised ? in.grad_y[i] : 0.0;
+  const double h2 = kernel.h() * kernel.h();
   Lanes divergence{}, diffusion{}, dissipation{}, pfx{}, pfy{}, vfx{}, vfy{};
   for (std::size_t k = 0; k < nb.size; k += lane_width) {
-    const NeighbourLanes n(nb, k, kernel.h() * kernel.h());
+    const NeighbourLanes n(nb, k, h2);
     const Lanes &ex = n.ex, &ey = n.ey, &r2 = n.r2;
     const Lanes Vj = n.volume(in.V);
     const Lanes uxj = n.of(in.ux), uyj = n.of(in.uy), rhoj = n.of(in.rho), pj = n.of(in.p);

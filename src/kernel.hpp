@@ -14,14 +14,7 @@ public:
   double h() const { return h_; }
   double support() const { return support_; }
 
-  double value(double r) const {
-    const double q = r * inv_h_;
-    if (q >= 2.0)
-      return 0.0;
-    const double a = 1.0 - 0.5 * q;
-    const double a2 = a * a;
-    return alpha_ * a2 * a2 * (1.0 + 2.0 * q);
-  }
+  double value(double r) const { return r * inv_h_ >= 2.0 ? 0.0 : value_within(r); }
 
   // dW/dr, which is <= 0 everywhere.
   double derivative(double r) const {
@@ -34,15 +27,11 @@ public:
 
   // F(r) = W'(r) / r, so that grad_i W_ij = F(r_ij) (r_i - r_j). Finite at r = 0.
   double gradient_factor(double r) const {
-    const double q = r * inv_h_;
-    if (q >= 2.0)
-      return 0.0;
-    const double a = 1.0 - 0.5 * q;
-    return -5.0 * alpha_ * inv_h_ * inv_h_ * a * a * a;
+    return r * inv_h_ >= 2.0 ? 0.0 : gradient_factor_within(r);
   }
 
-  // value for distances within the support (q <= 2), without the test: for a double or
-  // for Lanes of distances (lanes.hpp), the same bits as value.
+  // value and gradient_factor for distances within the support (q <= 2), without the
+  // test: for a double or for Lanes of distances (lanes.hpp).
   template <class T> T value_within(T r) const {
     const T q = r * inv_h_;
     const T a = 1.0 - 0.5 * q;
@@ -50,8 +39,6 @@ public:
     return alpha_ * a2 * a2 * (1.0 + 2.0 * q);
   }
 
-  // gradient_factor for distances within the support (q <= 2), without the test: for
-  // a double or for Lanes of distances (lanes.hpp), the same bits as gradient_factor.
   template <class T> T gradient_factor_within(T r) const {
     const T a = 1.0 - 0.5 * (r * inv_h_);
     return -5.0 * alpha_ * inv_h_ * inv_h_ * a * a * a;
