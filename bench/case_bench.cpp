@@ -115,12 +115,14 @@ void bench_case(const std::string& case_path, const std::vector<std::string>& se
   resolved.push_back("resolution.D_over_dx=" + std::to_string(p.reference.L / dx));
   const io::LoadedCase loaded = io::load_case(case_path, resolved);
   const Case& c = loaded.data;
-  const geometry::Scene scene = geometry::build_scene(c);
+  geometry::Scene scene = geometry::build_scene(c);
 #if DELTASPH_MPI
   if (decomposition::mpi_started() && decomposition::world_size() > 1)
     return bench_ranks(c, scene, threads, steps);
 #endif
-  Simulation sim(c, initial_particles(c, scene.fluid), geometry::make_solids(c, scene));
+  FluidParticles fluid = initial_particles(c, scene.fluid);
+  std::vector<Vec>().swap(scene.fluid); // as `deltasph run`: not held through the run
+  Simulation sim(c, std::move(fluid), geometry::make_solids(c, scene));
   sim.step(true); // warm up: first-touch allocation
   sim.reset_phase_times();
   const auto start = std::chrono::steady_clock::now();

@@ -66,6 +66,16 @@ void NeighbourGrid::build(const PerAxis<const double*>& r, std::size_t n) {
   fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
   for (std::size_t i = 0; i < n; ++i)
     sorted_[fill_[cell_index_[i]]++] = static_cast<std::int32_t>(i);
+  points_before_tile_.assign(static_cast<std::size_t>(tile_count()) + 1, 0);
+  const int tiles_x = tiles_per_axis()[0];
+  for (int cy = 0; cy < ncell_[1]; ++cy)
+    for (int cx = 0; cx < ncell_[0]; ++cx) {
+      const int c = cy * ncell_[0] + cx;
+      points_before_tile_[(cy / tile_side) * tiles_x + cx / tile_side + 1] +=
+          cell_start_[c + 1] - cell_start_[c];
+    }
+  for (std::size_t t = 1; t < points_before_tile_.size(); ++t)
+    points_before_tile_[t] += points_before_tile_[t - 1];
 }
 
 } // namespace dsph

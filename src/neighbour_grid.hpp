@@ -54,6 +54,8 @@ public:
   int tile_of(int cell) const {
     return (cell / ncell_[0]) / tile_side * tiles_per_axis()[0] + (cell % ncell_[0]) / tile_side;
   }
+  // The points in tiles [0, t), for t = 0 .. tile_count(): the work of a pass's tiles.
+  const std::vector<std::int64_t>& points_before_tile() const { return points_before_tile_; }
   // Calls f(c) for each cell c of the tile, row by row.
   template <class F> void for_each_tile_cell(int tile, F&& f) const;
   // Point indices sorted by cell: the permutation that orders points by cell.
@@ -69,7 +71,8 @@ public:
   std::size_t memory_bytes() const {
     return (cell_start_.capacity() + sorted_.capacity() + cell_index_.capacity() +
             fill_.capacity()) *
-           sizeof(std::int32_t);
+               sizeof(std::int32_t) +
+           points_before_tile_.capacity() * sizeof(std::int64_t);
   }
   double support() const { return support_; }
   // How many times build() has run: a pass's results over the points are stale once
@@ -87,6 +90,7 @@ private:
   std::vector<std::int32_t> sorted_;
   std::vector<std::int32_t> cell_index_;
   std::vector<std::int32_t> fill_;
+  std::vector<std::int64_t> points_before_tile_;
   long builds_ = 0;
 
   int axis_cell(int a, double x) const;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <utility>
 #include <vector>
 
@@ -19,11 +20,26 @@ template <class Body> void parallel_for(std::ptrdiff_t n, Body&& body) {
     body(i);
 }
 
-// The same with iterations of uneven cost, handed out a few at a time.
-template <class Body> void parallel_for_dynamic(std::ptrdiff_t n, Body&& body) {
-#pragma omp parallel for schedule(dynamic, 4)
-  for (std::ptrdiff_t i = 0; i < n; ++i)
-    body(i);
+// [0, n) cut into `parts` contiguous ranges of about equal work (work_before: see
+// parallel_for_ranges): range k is [start[k], start[k + 1]), each boundary the index
+// whose work before it is nearest k / parts of the whole.
+std::vector<std::ptrdiff_t> equal_work_ranges(std::ptrdiff_t n, const std::int64_t* work_before,
+                                              int parts);
+
+// body(begin, end) for one contiguous range [begin, end) of [0, n) a thread, the
+// ranges of about equal work: work_before[i] is the work of [0, i) (n + 1 values,
+// non-decreasing). Each thread then keeps to the same part of the arrays from pass to
+// pass, as parallel_for's threads do (the particles are sorted by cell), so that what
+// it wrote in one pass is still in its own core's caches in the next. Measured on the
+// cylinder at 10^6 particles, 2 threads: the passes' speed-up over 1 thread was
+// 1.71-1.91 with the tiles handed out 4 at a time, 1.96-1.97 this way.
+template <class Body>
+void parallel_for_ranges(std::ptrdiff_t n, const std::int64_t* work_before, Body&& body) {
+  const std::vector<std::ptrdiff_t> start = equal_work_ranges(n, work_before, thread_count());
+  const int ranges = static_cast<int>(start.size()) - 1;
+#pragma omp parallel for schedule(static, 1)
+  for (int k = 0; k < ranges; ++k)
+    body(start[k], start[k + 1]);
 }
 
 // Loop over [0, n) in chunks of fixed size; `body(begin, end, partial)` adds the

@@ -8,6 +8,7 @@
 #include "parallel.hpp"
 #include "phase_clock.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -509,14 +510,16 @@ void Simulation::sort_by_cell() {
   for (std::size_t k = StateLayout::particle_blocks * n; k < y_.size(); ++k)
     sorted[k] = y_[k];
   y_.swap(sorted);
-  sorted_mass_.resize(n);
+  // The masses reordered through the unsorted state, which `sorted` now holds and
+  // nothing reads again, rather than through an array of their own (8 bytes a particle).
+  double* mass_sorted = sorted.data();
   home_tile_.resize(n);
   const PerAxis<const double*> x{fields_.position[0].data(), fields_.position[1].data()};
   for (std::size_t k = 0; k < n; ++k) {
-    sorted_mass_[k] = mass_[order[k]];
+    mass_sorted[k] = mass_[order[k]];
     home_tile_[k] = grid_.tile_of(grid_.cell_of(Vec(x[0][order[k]], x[1][order[k]])));
   }
-  mass_.swap(sorted_mass_);
+  std::copy_n(mass_sorted, n, mass_.data());
   if (exchange_)
     exchange_->sorted(grid_);
 }

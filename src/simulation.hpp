@@ -221,7 +221,6 @@ private:
   PerAxis<std::vector<double>> tracker_velocity_;
   TrackerInterpolation tracker_interpolation_;
   long tracker_projections_ = 0;
-  std::vector<double> sorted_mass_;
   // Each particle's tile at the step's sort by cell: the stages of a step sum their
   // powers per home tile (neighbour_loop.hpp), as a rank that owns the tile through the
   // step would. Evaluations outside a step (frames, rows) sum per tile of the cell now,

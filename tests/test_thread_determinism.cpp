@@ -30,15 +30,22 @@ Case stirred_tank() {
   return c;
 }
 
+// The stirred tank's fluid particles at their lattice points, and a grid over them.
+struct TankPoints {
+  Case c = stirred_tank();
+  FluidParticles fluid = initial_particles(c, geometry::build_scene(c).fluid);
+  NeighbourGrid grid{c.domain, 2.0 * c.h()};
+  PerAxis<const double*> r{fluid.r[0].data(), fluid.r[1].data()};
+  TankPoints() { grid.build(r, fluid.size()); }
+};
+
 } // namespace
 
 TEST_CASE("The neighbour loop hands chunks of a many-cell grid to both threads") {
-  const Case c = stirred_tank();
-  const geometry::Scene scene = geometry::build_scene(c);
-  const FluidParticles fluid = initial_particles(c, scene.fluid);
-  NeighbourGrid grid(c.domain, 2.0 * c.h());
-  const PerAxis<const double*> r{fluid.r[0].data(), fluid.r[1].data()};
-  grid.build(r, fluid.size());
+  const TankPoints tank;
+  const FluidParticles& fluid = tank.fluid;
+  const NeighbourGrid& grid = tank.grid;
+  const PerAxis<const double*>& r = tank.r;
   REQUIRE(grid.cell_count() > 1500);
   set_thread_count(2);
   // On a loaded machine the second thread may wake only after the first has taken every
@@ -61,6 +68,52 @@ TEST_CASE("The neighbour loop hands chunks of a many-cell grid to both threads")
                     });
   const std::set<int> threads(thread_of.begin(), thread_of.end());
   CHECK(threads == std::set<int>{0, 1});
+}
+
+TEST_CASE("Work is cut into contiguous ranges whose boundaries are nearest equal shares") {
+  // Work 5, 0, 5, 20, 1: the halves' boundary is the index whose work before it (10
+  // at 3, 30 at 4) is nearest 15.5 of 31, not the first that reaches it.
+  const std::int64_t before[] = {0, 5, 5, 10, 30, 31};
+  CHECK(equal_work_ranges(5, before, 2) == std::vector<std::ptrdiff_t>{0, 3, 5});
+  std::vector<std::int64_t> even(101);
+  for (std::size_t i = 0; i < even.size(); ++i)
+    even[i] = static_cast<std::int64_t>(i);
+  CHECK(equal_work_ranges(100, even.data(), 3) == std::vector<std::ptrdiff_t>{0, 33, 67, 100});
+  CHECK(equal_work_ranges(100, even.data(), 1) == std::vector<std::ptrdiff_t>{0, 100});
+}
+
+TEST_CASE("Each thread of a pass takes one contiguous run of tiles with about half the points") {
+  const TankPoints tank;
+  const FluidParticles& fluid = tank.fluid;
+  const NeighbourGrid& grid = tank.grid;
+  const PerAxis<const double*>& r = tank.r;
+  const std::vector<std::int64_t>& before = grid.points_before_tile();
+  REQUIRE(before.size() == static_cast<std::size_t>(grid.tile_count()) + 1);
+  REQUIRE(before.back() == static_cast<std::int64_t>(fluid.size()));
+  set_thread_count(2);
+  std::vector<int> thread_of(fluid.size(), -1);
+  for_each_particle(grid, r, OtherPoints{}, 0,
+                    [&](std::int32_t i, const NeighbourList&, const NeighbourList&, double*) {
+                      thread_of[i] = omp_get_thread_num();
+                    });
+  // The tiles each thread visited, and its points.
+  std::vector<std::set<int>> tiles(2);
+  std::int64_t points[2] = {0, 0};
+  std::int64_t largest_tile = 0;
+  for (int t = 0; t < grid.tile_count(); ++t)
+    largest_tile = std::max(largest_tile, before[t + 1] - before[t]);
+  for (std::size_t i = 0; i < fluid.size(); ++i) {
+    REQUIRE((thread_of[i] == 0 || thread_of[i] == 1));
+    tiles[thread_of[i]].insert(grid.tile_of(grid.cell_of(Vec(r[0][i], r[1][i]))));
+    ++points[thread_of[i]];
+  }
+  REQUIRE(!tiles[0].empty());
+  REQUIRE(!tiles[1].empty());
+  CHECK(*tiles[0].rbegin() < *tiles[1].begin()); // thread 0 first, then thread 1
+  for (int k = 0; k < 2; ++k)                    // no gaps but empty tiles
+    for (int t = *tiles[k].begin(); t <= *tiles[k].rbegin(); ++t)
+      CHECK((tiles[k].count(t) == 1 || before[t + 1] == before[t]));
+  CHECK(std::abs(points[0] - points[1]) <= largest_tile);
 }
 
 TEST_CASE(

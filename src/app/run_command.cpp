@@ -149,18 +149,18 @@ struct RunFiles {
 RunOutcome run_case(const io::LoadedCase& loaded, const std::filesystem::path& out,
                     const Restart* restart) {
   const Case& c = loaded.data;
-  const geometry::Scene scene =
-      geometry::build_scene(c); // checks the geometry before anything runs
+  geometry::Scene scene = geometry::build_scene(c); // checks the geometry before anything runs
   const std::vector<Solid> solids = geometry::make_solids(c, scene);
   const TimeStep steps = choose_time_step(c);
   check_motion_clearance(solids, c.domain, kernel_clearance(c), steps.dt,
                          steps.steps); // and the bodies' paths
   check_probes(c, solids);
+  FluidParticles fluid = initial_particles(c, scene.fluid);
+  std::vector<Vec>().swap(scene.fluid); // not held through the run (16 bytes a particle)
   // One process, or this rank's part of a run cut among the ranks (run_simulation.hpp).
   std::optional<RunSimulation> run;
   try {
-    run.emplace(c, initial_particles(c, scene.fluid), solids,
-                restart ? &restart->checkpoint.simulation : nullptr);
+    run.emplace(c, std::move(fluid), solids, restart ? &restart->checkpoint.simulation : nullptr);
   } catch (const std::invalid_argument& e) {
     if (!restart)
       throw;
