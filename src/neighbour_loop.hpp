@@ -178,80 +178,78 @@ std::vector<double> tile_partials(const NeighbourGrid& grid, const PerAxis<const
     lists->start_record(grid, ghosts.grid, static_cast<std::size_t>(tiles));
   // Each tile's additions, as records of [home tile, slots...], in the order they opened.
   std::vector<std::vector<double>> added(static_cast<std::size_t>(slots > 0 ? tiles : 0));
-  parallel_for_ranges(
-      tiles, grid.points_before_tile().data(), [&](std::ptrdiff_t from, std::ptrdiff_t to) {
-        // Kept per thread between tiles and passes: no allocation in a step once warm.
-        thread_local CellBlock block, ghost_block;
-        thread_local NeighbourList list, ghost_list;
-        for (int tile = static_cast<int>(from); tile < to; ++tile) {
-          // The tile's record: written from its start by a record (its size only grows, so a
-          // warm record allocates nothing), read from its start by a replay.
-          std::vector<std::uint64_t>* kept =
-              use == Use::search ? nullptr : &lists->chunk(static_cast<std::size_t>(tile));
-          std::size_t used = 0;
-          std::vector<double>* records = slots > 0 ? &added[tile] : nullptr;
-          std::size_t open = 0; // the record last added to, of home tile open_tile
-          std::int32_t open_tile = -1;
-          grid.for_each_tile_cell(tile, [&](int c) {
-            const auto [first, last] = grid.cell_range(c);
-            if (first == last)
-              return;
-            block.gather(grid, c, r);
-            if (ghosts.grid)
-              ghost_block.gather(*ghosts.grid, c, ghosts.r, ghosts.plane ? &ghosts : nullptr);
-            else
-              ghost_block.clear();
-            const std::size_t fluid_words = block.mask_words();
-            const std::size_t ghost_words = ghost_block.mask_words();
-            if (use == Use::record) {
-              const std::size_t need =
-                  used + static_cast<std::size_t>(last - first) * (fluid_words + ghost_words);
-              if (kept->size() < need) {
-                // Exact capacity (a plain resize would double it): 1/8 over, once warm.
-                if (kept->capacity() < need)
-                  kept->reserve(need + need / 8);
-                kept->resize(need);
-              }
-            }
-            for (std::int32_t k = first; k < last; ++k) {
-              const std::int32_t i = grid.sorted()[k];
-              const std::int32_t home_tile = home.of_point ? home.of_point[i] : tile;
-              if (use == Use::replay) {
-                block.listed_neighbours(r[0][i], r[1][i], kept->data() + used, list);
-                used += fluid_words;
-                ghost_block.listed_neighbours(r[0][i], r[1][i], kept->data() + used, ghost_list);
-                used += ghost_words;
-              } else {
-                block.neighbours_of(r[0][i], r[1][i], support2, list);
-                ghost_block.neighbours_of(r[0][i], r[1][i], support2, ghost_list);
-                if (use == Use::record) {
-                  CellBlock::mark(list, fluid_words, kept->data() + used);
-                  used += fluid_words;
-                  CellBlock::mark(ghost_list, ghost_words, kept->data() + used);
-                  used += ghost_words;
-                }
-              }
-              if (home_tile < 0)
-                continue;
-              double* partial = nullptr;
-              if (records) {
-                if (home_tile != open_tile) {
-                  open = 0;
-                  while (open < records->size() && (*records)[open] != home_tile)
-                    open += 1 + slots;
-                  if (open == records->size()) {
-                    records->push_back(home_tile);
-                    records->insert(records->end(), slots, 0.0);
-                  }
-                  open_tile = home_tile;
-                }
-                partial = records->data() + open + 1;
-              }
-              body(i, list, ghost_list, partial);
-            }
-          });
+  parallel_for_ranges(tiles, grid.points_before_tile().data(), [&](std::ptrdiff_t t) {
+    const int tile = static_cast<int>(t);
+    // Kept per thread between tiles and passes: no allocation in a step once warm.
+    thread_local CellBlock block, ghost_block;
+    thread_local NeighbourList list, ghost_list;
+    // The tile's record: written from its start by a record (its size only grows, so a
+    // warm record allocates nothing), read from its start by a replay.
+    std::vector<std::uint64_t>* kept =
+        use == Use::search ? nullptr : &lists->chunk(static_cast<std::size_t>(tile));
+    std::size_t used = 0;
+    std::vector<double>* records = slots > 0 ? &added[tile] : nullptr;
+    std::size_t open = 0; // the record last added to, of home tile open_tile
+    std::int32_t open_tile = -1;
+    grid.for_each_tile_cell(tile, [&](int c) {
+      const auto [first, last] = grid.cell_range(c);
+      if (first == last)
+        return;
+      block.gather(grid, c, r);
+      if (ghosts.grid)
+        ghost_block.gather(*ghosts.grid, c, ghosts.r, ghosts.plane ? &ghosts : nullptr);
+      else
+        ghost_block.clear();
+      const std::size_t fluid_words = block.mask_words();
+      const std::size_t ghost_words = ghost_block.mask_words();
+      if (use == Use::record) {
+        const std::size_t need =
+            used + static_cast<std::size_t>(last - first) * (fluid_words + ghost_words);
+        if (kept->size() < need) {
+          // Exact capacity (a plain resize would double it): 1/8 over, once warm.
+          if (kept->capacity() < need)
+            kept->reserve(need + need / 8);
+          kept->resize(need);
         }
-      });
+      }
+      for (std::int32_t k = first; k < last; ++k) {
+        const std::int32_t i = grid.sorted()[k];
+        const std::int32_t home_tile = home.of_point ? home.of_point[i] : tile;
+        if (use == Use::replay) {
+          block.listed_neighbours(r[0][i], r[1][i], kept->data() + used, list);
+          used += fluid_words;
+          ghost_block.listed_neighbours(r[0][i], r[1][i], kept->data() + used, ghost_list);
+          used += ghost_words;
+        } else {
+          block.neighbours_of(r[0][i], r[1][i], support2, list);
+          ghost_block.neighbours_of(r[0][i], r[1][i], support2, ghost_list);
+          if (use == Use::record) {
+            CellBlock::mark(list, fluid_words, kept->data() + used);
+            used += fluid_words;
+            CellBlock::mark(ghost_list, ghost_words, kept->data() + used);
+            used += ghost_words;
+          }
+        }
+        if (home_tile < 0)
+          continue;
+        double* partial = nullptr;
+        if (records) {
+          if (home_tile != open_tile) {
+            open = 0;
+            while (open < records->size() && (*records)[open] != home_tile)
+              open += 1 + slots;
+            if (open == records->size()) {
+              records->push_back(home_tile);
+              records->insert(records->end(), slots, 0.0);
+            }
+            open_tile = home_tile;
+          }
+          partial = records->data() + open + 1;
+        }
+        body(i, list, ghost_list, partial);
+      }
+    });
+  });
   // The home tiles' partials: their records added tile after tile.
   const std::size_t count = home.tiles ? home.tiles->size() : static_cast<std::size_t>(tiles);
   std::vector<double> partials(count * slots, 0.0);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <utility>
@@ -26,20 +27,64 @@ template <class Body> void parallel_for(std::ptrdiff_t n, Body&& body) {
 std::vector<std::ptrdiff_t> equal_work_ranges(std::ptrdiff_t n, const std::int64_t* work_before,
                                               int parts);
 
-// body(begin, end) for one contiguous range [begin, end) of [0, n) a thread, the
-// ranges of about equal work: work_before[i] is the work of [0, i) (n + 1 values,
-// non-decreasing). Each thread then keeps to the same part of the arrays from pass to
-// pass, as parallel_for's threads do (the particles are sorted by cell), so that what
-// it wrote in one pass is still in its own core's caches in the next. Measured on the
-// cylinder at 10^6 particles, 2 threads: the passes' speed-up over 1 thread was
-// 1.71-1.91 with the tiles handed out 4 at a time, 1.96-1.97 this way.
+// The indices of one range [begin, end), claimed one at a time by its owner from the
+// front and by the threads that have finished their own ranges from the back.
+class RangeClaims {
+public:
+  void reset(std::ptrdiff_t begin, std::ptrdiff_t end) {
+    bounds_.store(pack(begin, end), std::memory_order_relaxed);
+  }
+  // The next index from the front, or -1 once the range is used up.
+  std::ptrdiff_t from_front() { return claim(true); }
+  // The next index from the back, or -1 once the range is used up.
+  std::ptrdiff_t from_back() { return claim(false); }
+
+private:
+  std::atomic<std::uint64_t> bounds_{0}; // begin in the low 32 bits, end in the high
+  static std::uint64_t pack(std::ptrdiff_t begin, std::ptrdiff_t end) {
+    return static_cast<std::uint64_t>(begin) | static_cast<std::uint64_t>(end) << 32;
+  }
+  std::ptrdiff_t claim(bool front) {
+    std::uint64_t now = bounds_.load(std::memory_order_relaxed);
+    for (;;) {
+      const auto begin = static_cast<std::ptrdiff_t>(now & 0xffffffffu);
+      const auto end = static_cast<std::ptrdiff_t>(now >> 32);
+      if (begin >= end)
+        return -1;
+      const std::uint64_t next = front ? pack(begin + 1, end) : pack(begin, end - 1);
+      if (bounds_.compare_exchange_weak(now, next, std::memory_order_relaxed))
+        return front ? begin : end - 1;
+    }
+  }
+};
+
+// body(i) for every i of [0, n) (n < 2^31), each thread starting on its own contiguous
+// range of about equal work (equal_work_ranges; work_before[i] is the work of [0, i),
+// n + 1 values, non-decreasing) and, once through it, taking what is left of the
+// others' from their back ends. Each thread then mostly keeps to the same part of the
+// arrays from pass to pass, as parallel_for's threads do (the particles are sorted by
+// cell), so that what it wrote in one pass is still in its own core's caches in the
+// next; a thread slowed down (by the machine) is relieved of its range's tail. Measured
+// on the cylinder at 10^6 particles, 2 threads: the passes' speed-up over 1 thread was
+// 1.71 (right-hand side) and 1.91 (density gradient) with the tiles handed out 4 at a
+// time, 1.96-1.97 with the ranges alone.
 template <class Body>
 void parallel_for_ranges(std::ptrdiff_t n, const std::int64_t* work_before, Body&& body) {
-  const std::vector<std::ptrdiff_t> start = equal_work_ranges(n, work_before, thread_count());
-  const int ranges = static_cast<int>(start.size()) - 1;
+  const int threads = thread_count();
+  const std::vector<std::ptrdiff_t> start = equal_work_ranges(n, work_before, threads);
+  std::vector<RangeClaims> claims(static_cast<std::size_t>(threads));
+  for (int k = 0; k < threads; ++k)
+    claims[k].reset(start[k], start[k + 1]);
 #pragma omp parallel for schedule(static, 1)
-  for (int k = 0; k < ranges; ++k)
-    body(start[k], start[k + 1]);
+  for (int k = 0; k < threads; ++k) {
+    for (std::ptrdiff_t i = claims[k].from_front(); i >= 0; i = claims[k].from_front())
+      body(i);
+    for (int other = 1; other < threads; ++other) {
+      RangeClaims& theirs = claims[(k + other) % threads];
+      for (std::ptrdiff_t i = theirs.from_back(); i >= 0; i = theirs.from_back())
+        body(i);
+    }
+  }
 }
 
 // Loop over [0, n) in chunks of fixed size; `body(begin, end, partial)` adds the

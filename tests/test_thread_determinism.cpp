@@ -9,6 +9,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <set>
@@ -82,7 +83,31 @@ TEST_CASE("Work is cut into contiguous ranges whose boundaries are nearest equal
   CHECK(equal_work_ranges(100, even.data(), 1) == std::vector<std::ptrdiff_t>{0, 100});
 }
 
-TEST_CASE("Each thread of a pass takes one contiguous run of tiles with about half the points") {
+TEST_CASE(
+    "A range's indices are claimed once each, by its owner from the front, others from the back") {
+  RangeClaims claims;
+  claims.reset(3, 7);
+  CHECK(claims.from_front() == 3);
+  CHECK(claims.from_back() == 6);
+  CHECK(claims.from_front() == 4);
+  CHECK(claims.from_back() == 5);
+  CHECK(claims.from_front() == -1);
+  CHECK(claims.from_back() == -1);
+  // Two threads emptying one range from both ends take every index exactly once.
+  claims.reset(0, 100000);
+  std::vector<int> taken(100000, 0);
+  set_thread_count(2);
+#pragma omp parallel num_threads(2)
+  {
+    const bool front = omp_get_thread_num() == 0;
+    for (std::ptrdiff_t i = front ? claims.from_front() : claims.from_back(); i >= 0;
+         i = front ? claims.from_front() : claims.from_back())
+      ++taken[static_cast<std::size_t>(i)];
+  }
+  CHECK(std::count(taken.begin(), taken.end(), 1) == 100000);
+}
+
+TEST_CASE("Each thread of a pass starts on its own run of tiles, of about half the points") {
   const TankPoints tank;
   const FluidParticles& fluid = tank.fluid;
   const NeighbourGrid& grid = tank.grid;
@@ -91,29 +116,39 @@ TEST_CASE("Each thread of a pass takes one contiguous run of tiles with about ha
   REQUIRE(before.size() == static_cast<std::size_t>(grid.tile_count()) + 1);
   REQUIRE(before.back() == static_cast<std::int64_t>(fluid.size()));
   set_thread_count(2);
-  std::vector<int> thread_of(fluid.size(), -1);
-  for_each_particle(grid, r, OtherPoints{}, 0,
-                    [&](std::int32_t i, const NeighbourList&, const NeighbourList&, double*) {
-                      thread_of[i] = omp_get_thread_num();
-                    });
-  // The tiles each thread visited, and its points.
-  std::vector<std::set<int>> tiles(2);
-  std::int64_t points[2] = {0, 0};
+  const std::vector<std::ptrdiff_t> start = equal_work_ranges(grid.tile_count(), before.data(), 2);
+  // The halves' points differ by at most one tile's.
   std::int64_t largest_tile = 0;
   for (int t = 0; t < grid.tile_count(); ++t)
     largest_tile = std::max(largest_tile, before[t + 1] - before[t]);
-  for (std::size_t i = 0; i < fluid.size(); ++i) {
-    REQUIRE((thread_of[i] == 0 || thread_of[i] == 1));
-    tiles[thread_of[i]].insert(grid.tile_of(grid.cell_of(Vec(r[0][i], r[1][i]))));
-    ++points[thread_of[i]];
+  CHECK(std::abs((before[start[1]] - before[0]) - (before[start[2]] - before[start[1]])) <=
+        largest_tile);
+  // The first particle each thread visits waits (up to 5 s, on a loaded machine) until
+  // the other has visited one too, so that neither takes the other's range first.
+  std::vector<int> visits(fluid.size(), 0);
+  int first_tile[2] = {-1, -1};
+  std::atomic<int> arrived{0};
+  for_each_particle(grid, r, OtherPoints{}, 0,
+                    [&](std::int32_t i, const NeighbourList&, const NeighbourList&, double*) {
+                      const int me = omp_get_thread_num();
+                      ++visits[static_cast<std::size_t>(i)];
+                      if (first_tile[me] >= 0)
+                        return;
+                      first_tile[me] = grid.tile_of(grid.cell_of(Vec(r[0][i], r[1][i])));
+                      arrived |= 1 << me;
+                      const auto wait = std::chrono::steady_clock::now();
+                      while (arrived != 3 &&
+                             std::chrono::steady_clock::now() - wait < std::chrono::seconds(5))
+                        std::this_thread::yield();
+                    });
+  CHECK(std::count(visits.begin(), visits.end(), 1) == static_cast<std::ptrdiff_t>(fluid.size()));
+  // Each began at the first tile of its own range that holds points.
+  for (int k = 0; k < 2; ++k) {
+    std::ptrdiff_t t = start[k];
+    while (before[t + 1] == before[t])
+      ++t;
+    CHECK(first_tile[k] == t);
   }
-  REQUIRE(!tiles[0].empty());
-  REQUIRE(!tiles[1].empty());
-  CHECK(*tiles[0].rbegin() < *tiles[1].begin()); // thread 0 first, then thread 1
-  for (int k = 0; k < 2; ++k)                    // no gaps but empty tiles
-    for (int t = *tiles[k].begin(); t <= *tiles[k].rbegin(); ++t)
-      CHECK((tiles[k].count(t) == 1 || before[t + 1] == before[t]));
-  CHECK(std::abs(points[0] - points[1]) <= largest_tile);
 }
 
 TEST_CASE(
