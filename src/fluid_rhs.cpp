@@ -54,7 +54,7 @@ struct FluidPairInputs {
 template <bool Renormalised>
 ParticleSums fluid_pair_sums(const FluidPairInputs& in, std::int32_t i, const NeighbourList& nb) {
   const WendlandC2 kernel = in.kernel;
-  const double minus_K = -in.K;
+  const double K = in.K;
   const double uix = in.ux[i], uiy = in.uy[i], rho_i = in.rho[i], p_i = in.p[i];
   const double gix = Renormalised ? in.grad_x[i] : 0.0;
   const double giy = Renormalised ? in.grad_y[i] : 0.0;
@@ -70,14 +70,13 @@ ParticleSums fluid_pair_sums(const FluidPairInputs& in, std::int32_t i, const Ne
     const Lanes F = kernel.gradient_factor_within(lanes_sqrt(r2));
     const Lanes gWx = F * ex, gWy = F * ey;
     const Lanes u_jix = uxj - uix, u_jiy = uyj - uiy;
-    const Lanes u_dot_grad = u_jix * gWx + u_jiy * gWy; // divergence_term
+    const Lanes u_dot_grad = divergence_term(u_jix, u_jiy, gWx, gWy);
     divergence += u_dot_grad * Vj;
-    const Lanes psi = (rhoj - rho_i) + 0.5 * ((gxj + gix) * ex + (gyj + giy) * ey); // delta_psi
-    diffusion += psi * (-2.0 * F) * Vj;                                             // delta_weight
+    diffusion += delta_psi(rho_i, rhoj, gix, giy, gxj, gyj, ex, ey) * delta_weight(F) * Vj;
     const Lanes pV = (p_i + pj) * Vj;
     pfx += pV * gWx;
     pfy += pV * gWy;
-    const Lanes pi_ij = minus_K * (u_jix * ex + u_jiy * ey) / r2; // viscous_pi
+    const Lanes pi_ij = viscous_pi(K, u_jix, u_jiy, ex, ey, r2);
     const Lanes piV = pi_ij * Vj;
     vfx += piV * gWx;
     vfy += piV * gWy;
