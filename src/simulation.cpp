@@ -367,6 +367,7 @@ Simulation::BodySurface Simulation::body_surface(std::size_t k) const {
   const Solid& solid = solids_.at(k);
   const RigidState state = rigid_state(solid.motion, t_);
   const Vec centre = solid.reference_point + state.position;
+  const std::vector<double> curvature = outline_curvature(solid.node_position, solid.node_normal);
   std::vector<SurfaceStation> stations;
   BodySurface surface;
   for (std::size_t n = 0; n < solid.node_position.size(); ++n) {
@@ -375,6 +376,10 @@ Simulation::BodySurface Simulation::body_surface(std::size_t k) const {
     s.x = centre + arm;
     s.normal = rotate(state.angle, solid.node_normal[n]);
     s.dp_dn = case_.fluid.rho0 * (scheme_.gravity - point_acceleration(state, arm)).dot(s.normal);
+    s.rho0 = case_.fluid.rho0;
+    s.curvature = curvature[n];
+    s.u_body = point_velocity(state, arm + scheme_.kernel.h() * s.normal);
+    s.omega = state.omega;
     stations.push_back(s);
     surface.node.push_back(s.x);
     surface.normal.push_back(s.normal);

@@ -69,12 +69,9 @@ TEST_CASE("The moving cylinder of the paper runs to tU/D = 18 at D/dx = 20") {
        << drag_from_surface / drag_eq12 << " of eq. (12)'s (pressure "
        << surface_sum[0] / eq12_sum[0] << ", viscous " << surface_sum[1] / eq12_sum[1]
        << " of its parts); the largest difference at one sample " << 100 * worst_instant << " %");
-  // Measured: 1.065 (pressure 1.099, viscous 0.946: Cf keeps the ghosts' traction along
-  // the wall, eq. (12) also has a part across it). The issue asks for 2 %; the pressure
-  // read a kernel length off the wall (surface_stress.hpp) is not yet that close: read at
-  // 0.5, 0.75, 1 and 1.5 h off the wall its drag over tU/D in [2, 4] is 0.72, 0.94, 1.07
-  // and 1.18 of eq. (12)'s, at D/dx = 40 (h, tU/D in [2, 3]) 0.96. The limit guards the
-  // figure measured with a margin of 3 %, not the issue's 2 %.
-  CHECK(drag_from_surface / drag_eq12 > 1.0);
-  CHECK(drag_from_surface / drag_eq12 < 1.1);
+  // The issue's 2 %. Measured: 0.9956 (pressure 1.0093, viscous 0.9476: Cf keeps the
+  // ghosts' traction along the wall, eq. (12) also has a part across it), the largest
+  // difference at one sample 6.4 %. Without the turning terms of the surface pressure
+  // (surface_stress.hpp) 1.065 (pressure 1.099), the largest 16.8 %.
+  CHECK(std::abs(drag_from_surface / drag_eq12 - 1.0) < 0.02);
 }

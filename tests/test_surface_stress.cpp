@@ -73,3 +73,130 @@ TEST_CASE("Surface force of a circle's distributions") {
   CHECK(push.pressure[0] == Approx(-2 * R).epsilon(1e-3));
   CHECK(std::abs(push.pressure[1]) < 1e-12);
 }
+
+// The outline's curvature from its nodes and normals: 1/R round a circle; an ellipse's
+// ab / (a^2 sin^2 t + b^2 cos^2 t)^(3/2) at the parameter t of each node; the same with
+// the nodes in the other sense; a square's turning, sum kappa ds, 2 pi at its corners.
+TEST_CASE("Outline curvature: a circle, an ellipse in either sense, a square's corners") {
+  const int n = 400;
+  const double a = 0.5, b = 0.2;
+  std::vector<Vec> node, normal, expected_node;
+  std::vector<double> expected;
+  for (int k = 0; k < n; ++k) {
+    const double t = 2 * M_PI * k / n, s = std::sin(t), c = std::cos(t);
+    node.emplace_back(a * c, b * s);
+    normal.push_back(Vec(b * c, a * s).normalized());
+    expected.push_back(a * b / std::pow(a * a * s * s + b * b * c * c, 1.5));
+  }
+  const std::vector<double> kappa = outline_curvature(node, normal);
+  double worst = 0.0;
+  for (int k = 0; k < n; ++k)
+    worst = std::max(worst, std::abs(kappa[k] / expected[k] - 1.0));
+  WARN("ellipse 0.5 x 0.2, 400 nodes: curvature within " << worst << " (relative)");
+  CHECK(worst < 2e-3);
+  std::vector<Vec> reversed_node(node.rbegin(), node.rend()),
+      reversed_normal(normal.rbegin(), normal.rend());
+  const std::vector<double> reversed = outline_curvature(reversed_node, reversed_normal);
+  for (int k = 0; k < n; ++k)
+    CHECK(reversed[n - 1 - k] == Approx(kappa[k]).epsilon(1e-12));
+
+  std::vector<Vec> circle_node, circle_normal;
+  for (int k = 0; k < 64; ++k) {
+    circle_normal.emplace_back(std::cos(2 * M_PI * k / 64), std::sin(2 * M_PI * k / 64));
+    circle_node.push_back(0.5 * circle_normal.back());
+  }
+  for (double k : outline_curvature(circle_node, circle_normal))
+    CHECK(k == Approx(2.0).epsilon(2e-3));
+
+  // A unit square, 10 nodes a side, its corner nodes' normals along the diagonals.
+  std::vector<Vec> square_node, square_normal;
+  const Vec corner[4] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}},
+            face[4] = {{0, -1}, {1, 0}, {0, 1}, {-1, 0}};
+  for (int side = 0; side < 4; ++side)
+    for (int k = 0; k < 10; ++k) {
+      square_node.push_back(corner[side] + 0.1 * k * (corner[(side + 1) % 4] - corner[side]));
+      square_normal.push_back(k == 0 ? (face[side] + face[(side + 3) % 4]).normalized()
+                                     : face[side]);
+    }
+  const std::vector<double> square = outline_curvature(square_node, square_normal);
+  const std::vector<double> lengths = node_lengths(square_node);
+  double turning = 0.0;
+  for (std::size_t k = 0; k < square.size(); ++k) {
+    turning += square[k] * lengths[k];
+    if (k % 10 > 1 && k % 10 < 9)
+      CHECK(square[k] == 0.0); // flat faces, away from the corners
+  }
+  CHECK(turning == Approx(2 * M_PI).epsilon(1e-12));
+}
+
+// I(a) = int_0^1 s^2 a / (1 + a s) ds against the midpoint rule, either side of the
+// switch from the series to the closed form, convex and concave.
+TEST_CASE("The turning integral against quadrature") {
+  for (double a : {-0.4, -0.05, -0.009, 1e-4, 0.0099, 0.0101, 0.2, 1.0, 5.0}) {
+    double sum = 0.0;
+    const int m = 20000;
+    for (int k = 0; k < m; ++k) {
+      const double s = (k + 0.5) / m;
+      sum += s * s * a / (1 + a * s) / m;
+    }
+    CHECK(turning_integral(a) == Approx(sum).epsilon(1e-7));
+  }
+  CHECK(turning_integral(-3.0) == turning_integral(-0.5)); // a concave radius below 2h
+}
+
+// Swirl round a circle at rest: u = A (r - R) along the circle's tangent, zero at the wall
+// and rising linearly into the fluid, as the turning term assumes, and the pressure of
+// the radial balance dp/dr = rho0 u^2 / r (exact for any swirl u(r)), p(R) = 1 at the
+// wall. What the turning term takes off the pressure read a kernel length out is the
+// field's own rise p(R + h) - p(R), to within 5 % (measured 2.4 %: the first-order MLS
+// reads w_h about 1.2 % high on these curved streamlines; with the small-curvature form
+// a / 3 in place of I(a), 10 % at a = h / R = 0.1), and the wall pressure
+// read with it is closer than without (what is left is the MLS's error on this
+// curved p).
+TEST_CASE("Surface pressure round a circle in swirl: the centripetal rise taken out") {
+  const double R = 0.5, dx = R / 20, h = 2 * dx, A = 4.0, rho0 = 1.0;
+  const auto pressure = [&](double r) {
+    return 1.0 + rho0 * A * A * (0.5 * (r * r - R * R) - 2 * R * (r - R) + R * R * std::log(r / R));
+  };
+  std::vector<double> x, y, p, ux, uy, V;
+  const int n = static_cast<int>(std::lround(4 * R / dx));
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const Vec r(-2 * R + (i + 0.5) * dx, -2 * R + (j + 0.5) * dx);
+      const double radius = r.norm();
+      if (radius <= R)
+        continue;
+      x.push_back(r[0]);
+      y.push_back(r[1]);
+      p.push_back(pressure(radius));
+      const double u = A * (radius - R);
+      ux.push_back(-u * r[1] / radius);
+      uy.push_back(u * r[0] / radius);
+      V.push_back(dx * dx);
+    }
+  NeighbourGrid grid(Domain{{-2 * R, -2 * R}, {2 * R, 2 * R}, {false, false}}, 2 * h);
+  grid.build({x.data(), y.data()}, x.size());
+  const MlsFields fields{{x.data(), y.data()}, {ux.data(), uy.data()}, p.data(), V.data()};
+  const WendlandC2 kernel(h);
+  const double rise = pressure(R + h) - pressure(R);
+  double term_error = 0.0, with = 0.0, without = 0.0;
+  for (int k = 0; k < 64; ++k) {
+    const double theta = 2 * M_PI * (k + 0.3) / 64;
+    SurfaceStation st;
+    st.normal = Vec(std::cos(theta), std::sin(theta));
+    st.x = R * st.normal;
+    st.rho0 = rho0;
+    st.curvature = 1.0 / R;
+    const double read = surface_pressure(st, kernel, grid, fields);
+    st.rho0 = 0.0;
+    const double plain = surface_pressure(st, kernel, grid, fields);
+    term_error = std::max(term_error, std::abs((plain - read) / rise - 1.0));
+    with = std::max(with, std::abs(read - 1.0));
+    without = std::max(without, std::abs(plain - 1.0));
+  }
+  WARN("swirl round a circle, R = 20 dx: the turning term within "
+       << 100 * term_error << " % of the rise " << rise << "; the wall pressure read within "
+       << with << " with it, " << without << " without");
+  CHECK(term_error < 0.05);
+  CHECK(with < 0.5 * without);
+}

@@ -42,6 +42,8 @@ expect_status("an unknown shifting exits 1 with the known ones" 1
 set(cases ${PROJECT_SOURCE_DIR}/cases)
 expect_status("check builds a polygon body and the walls" 0 "solid wing .* body nodes.*solid walls" ${app} check ${cases}/naca0012.toml)
 expect_status("check builds an STL body" 0 "solid prism .* ghosts" ${app} check ${cases}/square_prism.toml)
+expect_status("check reads the spun cylinder's motion table" 0 "case cylinder_strouhal .*valid.*steps: 2145 to t = 19.5 s"
+              ${app} check ${cases}/cylinder_strouhal.toml)
 expect_status("a self-intersecting polygon exits 1 naming the file" 1 "bowtie.poly.*intersect" ${app} check ${CMAKE_CURRENT_SOURCE_DIR}/data/bowtie.toml)
 expect_status("a probe inside a body exits 1 naming the probe, the point and the body" 1
               "probe 'cut': its point 1 of 5, [(]1.5, 1.5[)] m, lies inside body 'cylinder'"
