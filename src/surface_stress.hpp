@@ -19,10 +19,10 @@
 // The suction where the flow runs round a body is deepest at the wall: without the
 // turning terms the shipped cylinder's pressure drag from Cp (D/dx = 20, a = 0.2, the
 // paper's scheme) is 1.099 of eq. (12)'s over tU/D in [2, 18], with them 1.009 (the
-// README has other resolutions and the defaults). Read at the wall itself the fit extrapolates from fluid on
-// one side, and the particle-scale noise of the pressure next to a moving body swamps it
-// (the cylinder at D/dx = 20, tU/D = 3: Cp jumping by 1 from node to node, and its
-// integral -0.03 of eq. (12)'s pressure drag).
+// README has other resolutions and the defaults). Read at the wall itself the fit
+// extrapolates from fluid on one side, and the particle-scale noise of the pressure next
+// to a moving body swamps it (the cylinder at D/dx = 20, tU/D = 3: Cp jumping by 1 from
+// node to node, and its integral -0.03 of eq. (12)'s pressure drag).
 #pragma once
 
 #include "dimension.hpp"
