@@ -72,6 +72,8 @@ TEST_CASE("The moving cylinder of the paper runs to tU/D = 18 at D/dx = 20") {
   // The 2 %. Measured: 0.9956 (pressure 1.0093, viscous 0.9476: Cf keeps the
   // ghosts' traction along the wall, eq. (12) also has a part across it), the largest
   // difference at one sample 6.4 %. Without the turning terms of the surface pressure
-  // (surface_stress.hpp) 1.065 (pressure 1.099), the largest 16.8 %.
+  // (surface_stress.hpp) 1.065 (pressure 1.099), the largest 16.8 %. This holds for the
+  // shipped case, not as a margin: with the defaults (shifting, p_b 3.34) the same
+  // cylinder gives 0.86, at D/dx = 40 the paper's scheme 0.94 over tU/D in [2, 6] (README).
   CHECK(std::abs(drag_from_surface / drag_eq12 - 1.0) < 0.02);
 }
