@@ -80,7 +80,7 @@ TEST_CASE("Surface force of a circle's distributions") {
 TEST_CASE("Outline curvature: a circle, an ellipse in either sense, a square's corners") {
   const int n = 400;
   const double a = 0.5, b = 0.2;
-  std::vector<Vec> node, normal, expected_node;
+  std::vector<Vec> node, normal;
   std::vector<double> expected;
   for (int k = 0; k < n; ++k) {
     const double t = 2 * M_PI * k / n, s = std::sin(t), c = std::cos(t);
@@ -144,19 +144,24 @@ TEST_CASE("The turning integral against quadrature") {
   CHECK(turning_integral(-3.0) == turning_integral(-0.5)); // a concave radius below 2h
 }
 
-// Swirl round a circle at rest: u = A (r - R) along the circle's tangent, zero at the wall
-// and rising linearly into the fluid, as the turning term assumes, and the pressure of
-// the radial balance dp/dr = rho0 u^2 / r (exact for any swirl u(r)), p(R) = 1 at the
-// wall. What the turning term takes off the pressure read a kernel length out is the
-// field's own rise p(R + h) - p(R), to within 5 % (measured 2.4 %: the first-order MLS
-// reads w_h about 1.2 % high on these curved streamlines; with the small-curvature form
-// a / 3 in place of I(a), 10 % at a = h / R = 0.1), and the wall pressure
-// read with it is closer than without (what is left is the MLS's error on this
-// curved p).
-TEST_CASE("Surface pressure round a circle in swirl: the centripetal rise taken out") {
+// Swirl round a circle spinning at Omega (0: at rest): u = Omega r + A (r - R) along the
+// circle's tangent, so that w = A (r - R) relative to the body, zero at the wall and
+// rising linearly into the fluid, as the turning terms assume; the pressure of the radial
+// balance dp/dr = rho0 u^2 / r (exact for any swirl u(r)), p(R) = 1 at the wall. What the
+// turning terms take off the pressure read a kernel length out is the field's own rise
+// p(R + h) - p(R) less the rigid rotation's rho0 Omega^2 ((R + h)^2 - R^2) / 2, i.e.
+// rho0 (A h)^2 I(h / R) + rho0 Omega A h^2. Returns the largest relative error of that
+// over 64 stations, and the largest error of the wall pressure read with and without
+// the turning terms.
+struct SwirlReading {
+  double term_error = 0.0, with = 0.0, without = 0.0;
+};
+SwirlReading read_swirl(double Omega) {
   const double R = 0.5, dx = R / 20, h = 2 * dx, A = 4.0, rho0 = 1.0;
   const auto pressure = [&](double r) {
-    return 1.0 + rho0 * A * A * (0.5 * (r * r - R * R) - 2 * R * (r - R) + R * R * std::log(r / R));
+    const double n = r - R;
+    return 1.0 + rho0 * (0.5 * Omega * Omega * (r * r - R * R) + Omega * A * n * n +
+                         A * A * (0.5 * (r * r - R * R) - 2 * R * n + R * R * std::log(r / R)));
   };
   std::vector<double> x, y, p, ux, uy, V;
   const int n = static_cast<int>(std::lround(4 * R / dx));
@@ -169,7 +174,7 @@ TEST_CASE("Surface pressure round a circle in swirl: the centripetal rise taken 
       x.push_back(r[0]);
       y.push_back(r[1]);
       p.push_back(pressure(radius));
-      const double u = A * (radius - R);
+      const double u = Omega * radius + A * (radius - R);
       ux.push_back(-u * r[1] / radius);
       uy.push_back(u * r[0] / radius);
       V.push_back(dx * dx);
@@ -178,25 +183,42 @@ TEST_CASE("Surface pressure round a circle in swirl: the centripetal rise taken 
   grid.build({x.data(), y.data()}, x.size());
   const MlsFields fields{{x.data(), y.data()}, {ux.data(), uy.data()}, p.data(), V.data()};
   const WendlandC2 kernel(h);
-  const double rise = pressure(R + h) - pressure(R);
-  double term_error = 0.0, with = 0.0, without = 0.0;
+  const double rigid = 0.5 * rho0 * Omega * Omega * ((R + h) * (R + h) - R * R);
+  const double rise = pressure(R + h) - pressure(R) - rigid;
+  SwirlReading out;
   for (int k = 0; k < 64; ++k) {
     const double theta = 2 * M_PI * (k + 0.3) / 64;
     SurfaceStation st;
     st.normal = Vec(std::cos(theta), std::sin(theta));
     st.x = R * st.normal;
+    st.dp_dn = rho0 * Omega * Omega * R; // eq. (3): -rho0 a_B . n, a_B = -Omega^2 x
     st.rho0 = rho0;
     st.curvature = 1.0 / R;
+    st.omega = Omega;
+    st.u_body = Omega * (R + h) * Vec(-st.normal[1], st.normal[0]);
     const double read = surface_pressure(st, kernel, grid, fields);
     st.rho0 = 0.0;
     const double plain = surface_pressure(st, kernel, grid, fields);
-    term_error = std::max(term_error, std::abs((plain - read) / rise - 1.0));
-    with = std::max(with, std::abs(read - 1.0));
-    without = std::max(without, std::abs(plain - 1.0));
+    out.term_error = std::max(out.term_error, std::abs((plain - read) / rise - 1.0));
+    out.with = std::max(out.with, std::abs(read - 1.0));
+    out.without = std::max(out.without, std::abs(plain - 1.0));
   }
-  WARN("swirl round a circle, R = 20 dx: the turning term within "
-       << 100 * term_error << " % of the rise " << rise << "; the wall pressure read within "
-       << with << " with it, " << without << " without");
-  CHECK(term_error < 0.05);
-  CHECK(with < 0.5 * without);
+  WARN("swirl round a circle, R = 20 dx, Omega = "
+       << Omega << ": the turning terms within " << 100 * out.term_error << " % of the rise "
+       << rise << "; the wall pressure read within " << out.with << " with them, " << out.without
+       << " without");
+  return out;
+}
+
+// At rest: within 5 % (measured 2.4 %: the first-order MLS reads w_h about 1.2 % high on
+// these curved streamlines; with the small-curvature form a / 3 in place of I(a), 10 % at
+// a = h / R = 0.1), and the wall pressure read closer with them than without (what is
+// left is the MLS's error on this curved p). Spinning at Omega = 2 rad/s (the Coriolis
+// part rho0 Omega A h^2 = 0.020, sixteen times the centripetal one): within 5 %
+// (measured 1.3 %); with the Coriolis sign flipped, 189 % off.
+TEST_CASE("Surface pressure round a circle in swirl: the centripetal and Coriolis rise taken out") {
+  const SwirlReading rest = read_swirl(0.0);
+  CHECK(rest.term_error < 0.05);
+  CHECK(rest.with < 0.5 * rest.without);
+  CHECK(read_swirl(2.0).term_error < 0.05);
 }
