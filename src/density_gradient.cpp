@@ -33,8 +33,9 @@ struct GradientSums {
 // once for the gradient and the shift. The last block's unused lanes carry a neighbour
 // of zero volume at r = h, which adds zeros.
 template <bool Shift>
-void add_neighbours(const WendlandC2& kernel, const ShiftingLaw& law, const NeighbourList& nb,
-                    const double* rho, const double* V, double rho_i, GradientSums& sums) {
+DELTASPH_PAIR_LOOP void add_neighbours(const WendlandC2& kernel, const ShiftingLaw& law,
+                                       const NeighbourList& nb, const double* rho, const double* V,
+                                       double rho_i, GradientSums& sums) {
   GradientSums a = sums;
   const double h2 = kernel.h() * kernel.h();
   for (std::size_t k = 0; k < nb.size; k += lane_width) {

@@ -52,7 +52,8 @@ struct FluidPairInputs {
 // volume at r = h, which adds zeros. Without the renormalised gradient (Renormalised
 // false) psi_ji is the plain density difference.
 template <bool Renormalised>
-ParticleSums fluid_pair_sums(const FluidPairInputs& in, std::int32_t i, const NeighbourList& nb) {
+DELTASPH_PAIR_LOOP ParticleSums fluid_pair_sums(const FluidPairInputs& in, std::int32_t i,
+                                                const NeighbourList& nb) {
   const WendlandC2 kernel = in.kernel;
   const double K = in.K;
   const double uix = in.ux[i], uiy = in.uy[i], rho_i = in.rho[i], p_i = in.p[i];

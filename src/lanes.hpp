@@ -12,16 +12,28 @@
 
 namespace dsph {
 
-// Two lanes fill an SSE2 register, x86-64's baseline, and they stay two in a build for
-// AVX or AVX-512 (DELTASPH_ARCH_FLAGS), so that every build gives the same bits. A build
-// with -DDELTASPH_LANES=4 or 8 sums in that many lanes instead (its results differ at
-// round-off; measured on this machine with AVX-512, 4 lanes: 8 % more updates/s).
+// Four lanes, in every build, so that every build gives the same bits: one AVX2 or
+// AVX-512 register (the pair loops' clones below), two SSE2 registers (x86-64's
+// baseline). A build with -DDELTASPH_LANES=2 or 8 sums in that many lanes instead (its
+// results differ at round-off).
 #if defined(DELTASPH_LANES)
 inline constexpr int lane_width = DELTASPH_LANES;
 #else
-inline constexpr int lane_width = 2;
+inline constexpr int lane_width = 4;
 #endif
 typedef double Lanes __attribute__((vector_size(8 * lane_width)));
+
+// A pair loop compiled once for each instruction set below, the one for this CPU chosen
+// when the program starts (GCC/Clang function multiversioning; x86-64 only): the same
+// operations in the same order in each, fused multiply-add kept off (-ffp-contract=off),
+// so the choice changes the speed and not one bit. AVX-512's 32 registers hold a
+// particle's sums and the loop's constants without spilling.
+#if defined(DELTASPH_PAIR_LOOP_CLONES) && defined(__x86_64__) && defined(__GNUC__)
+#define DELTASPH_PAIR_LOOP                                                                         \
+  __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#else
+#define DELTASPH_PAIR_LOOP
+#endif
 
 // Lanes {f(0), f(1), ...}, built in registers (element by element stores to a Lanes in
 // memory, then read as one vector, stall the load).
@@ -35,7 +47,7 @@ template <class F> [[gnu::always_inline]] inline Lanes lanes_of(F&& f) {
 
 // Lane by lane square root (correctly rounded, as std::sqrt); one sqrtpd where the
 // core is built with -fno-math-errno (src/CMakeLists.txt).
-inline Lanes lanes_sqrt(Lanes x) {
+[[gnu::always_inline]] inline Lanes lanes_sqrt(Lanes x) {
   Lanes r;
   for (int l = 0; l < lane_width; ++l)
     r[l] = __builtin_sqrt(x[l]);
@@ -43,7 +55,7 @@ inline Lanes lanes_sqrt(Lanes x) {
 }
 
 // The lanes added pairwise in a fixed order: (l0 + l1) + (l2 + l3) for four.
-inline double lanes_sum(Lanes x) {
+[[gnu::always_inline]] inline double lanes_sum(Lanes x) {
   static_assert((lane_width & (lane_width - 1)) == 0, "lanes_sum halves the lanes");
   double part[lane_width];
   for (int l = 0; l < lane_width; ++l)

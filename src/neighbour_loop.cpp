@@ -1,6 +1,8 @@
 // Gathering a block of cells and filtering it down to the neighbours of a point.
 #include "neighbour_loop.hpp"
 
+#include "lanes.hpp"
+
 #include <algorithm>
 
 #if defined(__SSE2__)
@@ -73,8 +75,9 @@ std::size_t slots_of(const std::uint64_t* mask, std::size_t words, std::int32_t*
 
 } // namespace
 
-void CellBlock::gather(const NeighbourGrid& grid, int cell, const PerAxis<const double*>& r,
-                       const OtherPoints* sides) {
+DELTASPH_PAIR_LOOP void CellBlock::gather(const NeighbourGrid& grid, int cell,
+                                          const PerAxis<const double*>& r,
+                                          const OtherPoints* sides) {
   size = 0;
   runs.clear();
   sided = sides != nullptr;
@@ -135,7 +138,8 @@ void CellBlock::make_room(NeighbourList& out) const {
   out.r2 = r2.data();
 }
 
-void CellBlock::neighbours_of(double xi, double yi, double support2, NeighbourList& out) const {
+DELTASPH_PAIR_LOOP void CellBlock::neighbours_of(double xi, double yi, double support2,
+                                                 NeighbourList& out) const {
   make_room(out);
   // Two loops: the distances vectorise; the compaction then appends without branches
   // (the slot is always written, the count moves on a hit).
@@ -159,8 +163,9 @@ void CellBlock::mark(const NeighbourList& list, std::size_t words, std::uint64_t
   std::copy_n(list.mask.data(), words, mask);
 }
 
-void CellBlock::listed_neighbours(double xi, double yi, const std::uint64_t* mask,
-                                  NeighbourList& out) const {
+DELTASPH_PAIR_LOOP void CellBlock::listed_neighbours(double xi, double yi,
+                                                     const std::uint64_t* mask,
+                                                     NeighbourList& out) const {
   make_room(out);
   // The slots come out ascending, so the runs are walked once alongside.
   const Run* run = runs.data();
