@@ -90,6 +90,8 @@ void write_summary(const std::filesystem::path& path, const RunSummary& s) {
   if (s.force_statistics)
     j["force_statistics"] = force_statistics_json(*s.force_statistics);
   j["threads"] = s.threads;
+  if (!s.instruction_set.empty())
+    j["instruction_set"] = s.instruction_set;
   j["ranks"] = s.ranks;
   j["rank_imbalance"] = s.rank_imbalance;
   j["repartitions"] = s.repartitions;

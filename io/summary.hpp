@@ -51,6 +51,7 @@ struct RunSummary {
   long restarted_from_step = -1;     // -1: not a restart
   std::string last_checkpoint;       // empty: none written
   int threads = 1;                   // a rank
+  std::string instruction_set;       // the pair loops' (instruction_set.hpp)
   int ranks = 1;                     // MPI ranks the run was cut among
   // Max over mean of the ranks' stage times less their exchanges (1 for one rank).
   double rank_imbalance = 1.0;

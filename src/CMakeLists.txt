@@ -12,6 +12,7 @@ add_library(deltasph_core
   mls_interpolation.cpp
   ghost_particles.cpp
   ghost_traction.cpp
+  instruction_set.cpp
   initial_conditions.cpp
   ledger.cpp
   neighbour_grid.cpp
@@ -33,10 +34,11 @@ separate_arguments(arch_flags UNIX_COMMAND "${DELTASPH_ARCH_FLAGS}")
 target_compile_options(deltasph_core PRIVATE $<$<CONFIG:Release>:-O3 ${arch_flags} -fno-math-errno>
                                             -ffp-contract=off)
 # The pair loops compiled for AVX2 and AVX-512 beside the build's own instruction set,
-# chosen at start-up by the CPU (lanes.hpp); the same bits whichever runs.
+# chosen at start-up by the CPU or DELTASPH_ISA (instruction_set.hpp); the same bits
+# whichever runs.
 option(DELTASPH_PAIR_LOOP_CLONES "pair loops cloned for AVX2 and AVX-512 (x86-64)" ON)
 if(DELTASPH_PAIR_LOOP_CLONES)
-  target_compile_definitions(deltasph_core PRIVATE DELTASPH_PAIR_LOOP_CLONES)
+  target_compile_definitions(deltasph_core PUBLIC DELTASPH_PAIR_LOOP_CLONES)
 endif()
 # GCC notes that four lanes passed by value outside an AVX build change the calling
 # convention of GCC 4.6; they are only passed between inline functions of one build.

@@ -2,6 +2,7 @@
 // for the shifting velocity when the scheme shifts.
 #include "density_gradient.hpp"
 
+#include "instruction_set.hpp"
 #include "neighbour_lanes.hpp"
 
 #include <Eigen/LU>
@@ -33,9 +34,9 @@ struct GradientSums {
 // once for the gradient and the shift. The last block's unused lanes carry a neighbour
 // of zero volume at r = h, which adds zeros.
 template <bool Shift>
-DELTASPH_PAIR_LOOP void add_neighbours(const WendlandC2& kernel, const ShiftingLaw& law,
-                                       const NeighbourList& nb, const double* rho, const double* V,
-                                       double rho_i, GradientSums& sums) {
+[[gnu::always_inline]] inline void
+add_neighbours(const WendlandC2& kernel, const ShiftingLaw& law, const NeighbourList& nb,
+               const double* rho, const double* V, double rho_i, GradientSums& sums) {
   GradientSums a = sums;
   const double h2 = kernel.h() * kernel.h();
   for (std::size_t k = 0; k < nb.size; k += lane_width) {
@@ -84,16 +85,20 @@ void compute_density_gradient(const SchemeParameters& scheme, const NeighbourGri
       grid, r, ghost_points, lists, NeighbourLists::Use::record, 0,
       [&](std::int32_t i, const NeighbourList& fluid, const NeighbourList& ghost, double*) {
         GradientSums sums;
+        in_chosen_instruction_set([&]() __attribute__((always_inline)) {
+          if (shifting) {
+            add_neighbours<true>(kernel, scheme.shift, fluid, rho, V, rho[i], sums);
+            add_neighbours<true>(kernel, scheme.shift, ghost, ghosts.density.data(),
+                                 ghosts.volume.data(), rho[i], sums);
+          } else {
+            add_neighbours<false>(kernel, scheme.shift, fluid, rho, V, rho[i], sums);
+            add_neighbours<false>(kernel, scheme.shift, ghost, ghosts.density.data(),
+                                  ghosts.volume.data(), rho[i], sums);
+          }
+        });
         if (shifting) {
-          add_neighbours<true>(kernel, scheme.shift, fluid, rho, V, rho[i], sums);
-          add_neighbours<true>(kernel, scheme.shift, ghost, ghosts.density.data(),
-                               ghosts.volume.data(), rho[i], sums);
           shift_x[i] = -scheme.shift.speed * lanes_sum(sums.shift_x);
           shift_y[i] = -scheme.shift.speed * lanes_sum(sums.shift_y);
-        } else {
-          add_neighbours<false>(kernel, scheme.shift, fluid, rho, V, rho[i], sums);
-          add_neighbours<false>(kernel, scheme.shift, ghost, ghosts.density.data(),
-                                ghosts.volume.data(), rho[i], sums);
         }
         Mat moment;
         moment << lanes_sum(sums.m00), lanes_sum(sums.m01), lanes_sum(sums.m10),

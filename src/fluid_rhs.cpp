@@ -3,6 +3,7 @@
 // momentum and delta terms, and of its share of every ledger power.
 #include "fluid_rhs.hpp"
 
+#include "instruction_set.hpp"
 #include "neighbour_lanes.hpp"
 #include "pair_terms.hpp"
 
@@ -52,8 +53,8 @@ struct FluidPairInputs {
 // volume at r = h, which adds zeros. Without the renormalised gradient (Renormalised
 // false) psi_ji is the plain density difference.
 template <bool Renormalised>
-DELTASPH_PAIR_LOOP ParticleSums fluid_pair_sums(const FluidPairInputs& in, std::int32_t i,
-                                                const NeighbourList& nb) {
+[[gnu::always_inline]] inline ParticleSums
+fluid_pair_sums(const FluidPairInputs& in, std::int32_t i, const NeighbourList& nb) {
   const WendlandC2 kernel = in.kernel;
   const double K = in.K;
   const double uix = in.ux[i], uiy = in.uy[i], rho_i = in.rho[i], p_i = in.p[i];
@@ -126,8 +127,10 @@ std::vector<double> fluid_rhs_partials(const SchemeParameters& scheme, const Nei
         const double rho_i = rho[i], p_i = p[i], V_i = V[i];
         const Vec grad_i = renormalised ? Vec(grad_x[i], grad_y[i]) : Vec::Zero();
         const Vec shift = shifting ? Vec(shift_x[i], shift_y[i]) : Vec::Zero();
-        ParticleSums sum = renormalised ? fluid_pair_sums<true>(pair_inputs, i, fluid)
-                                        : fluid_pair_sums<false>(pair_inputs, i, fluid);
+        ParticleSums sum = in_chosen_instruction_set([&]() __attribute__((always_inline)) {
+          return renormalised ? fluid_pair_sums<true>(pair_inputs, i, fluid)
+                              : fluid_pair_sums<false>(pair_inputs, i, fluid);
+        });
         // Ghost neighbours: u_g^C in continuity, p_g in the pressure term, u_g^V in the
         // viscous term (section II-A). A ghost carries no density gradient of its own, so
         // psi_ji uses <grad rho>_i alone, which keeps D_i exact for linear density fields.

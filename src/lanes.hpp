@@ -13,27 +13,15 @@
 namespace dsph {
 
 // Four lanes, in every build, so that every build gives the same bits: one AVX2 or
-// AVX-512 register (the pair loops' clones below), two SSE2 registers (x86-64's
-// baseline). A build with -DDELTASPH_LANES=2 or 8 sums in that many lanes instead (its
-// results differ at round-off).
+// AVX-512 register (the pair loops compiled for those, instruction_set.hpp), two SSE2
+// registers (x86-64's baseline). A build with -DDELTASPH_LANES=2 or 8 sums in that
+// many lanes instead (its results differ at round-off).
 #if defined(DELTASPH_LANES)
 inline constexpr int lane_width = DELTASPH_LANES;
 #else
 inline constexpr int lane_width = 4;
 #endif
 typedef double Lanes __attribute__((vector_size(8 * lane_width)));
-
-// A pair loop compiled once for each instruction set below, the one for this CPU chosen
-// when the program starts (GCC/Clang function multiversioning; x86-64 only): the same
-// operations in the same order in each, fused multiply-add kept off (-ffp-contract=off),
-// so the choice changes the speed and not one bit. AVX-512's 32 registers hold a
-// particle's sums and the loop's constants without spilling.
-#if defined(DELTASPH_PAIR_LOOP_CLONES) && defined(__x86_64__) && defined(__GNUC__)
-#define DELTASPH_PAIR_LOOP                                                                         \
-  __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
-#else
-#define DELTASPH_PAIR_LOOP
-#endif
 
 // Lanes {f(0), f(1), ...}, built in registers (element by element stores to a Lanes in
 // memory, then read as one vector, stall the load).

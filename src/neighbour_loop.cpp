@@ -1,7 +1,7 @@
 // Gathering a block of cells and filtering it down to the neighbours of a point.
 #include "neighbour_loop.hpp"
 
-#include "lanes.hpp"
+#include "instruction_set.hpp"
 
 #include <algorithm>
 
@@ -13,9 +13,11 @@ namespace dsph {
 
 namespace {
 
-void displacements(double xi, double yi, const double* __restrict bx, const double* __restrict by,
-                   double sx, double sy, std::size_t begin, std::size_t end, double* __restrict tx,
-                   double* __restrict ty, double* __restrict t2) {
+[[gnu::always_inline]] inline void displacements(double xi, double yi, const double* __restrict bx,
+                                                 const double* __restrict by, double sx, double sy,
+                                                 std::size_t begin, std::size_t end,
+                                                 double* __restrict tx, double* __restrict ty,
+                                                 double* __restrict t2) {
   for (std::size_t k = begin; k < end; ++k) {
     const double ex = (xi - bx[k]) - sx;
     const double ey = (yi - by[k]) - sy;
@@ -29,8 +31,9 @@ void displacements(double xi, double yi, const double* __restrict bx, const doub
 // Sided, ex[k] nx[k] + ey[k] ny[k] > c[k]; one word per 64 slots. With SSE2 two slots
 // are tested at once, so the arrays are read up to the next even slot (padded).
 template <bool Sided>
-void hit_mask(std::size_t m, double support2, const double* t2, const double* ex, const double* ey,
-              const double* nx, const double* ny, const double* c, std::uint64_t* mask) {
+[[gnu::always_inline]] inline void
+hit_mask(std::size_t m, double support2, const double* t2, const double* ex, const double* ey,
+         const double* nx, const double* ny, const double* c, std::uint64_t* mask) {
   for (std::size_t base = 0, w = 0; base < m; base += 64, ++w) {
     const std::size_t count = std::min<std::size_t>(64, m - base);
     std::uint64_t bits = 0;
@@ -64,7 +67,8 @@ void hit_mask(std::size_t m, double support2, const double* t2, const double* ex
 }
 
 // The slots of the set bits of `mask`, ascending, into `slot`; returns their number.
-std::size_t slots_of(const std::uint64_t* mask, std::size_t words, std::int32_t* slot) {
+[[gnu::always_inline]] inline std::size_t slots_of(const std::uint64_t* mask, std::size_t words,
+                                                   std::int32_t* slot) {
   std::size_t n = 0;
   for (std::size_t w = 0; w < words; ++w)
     for (std::uint64_t bits = mask[w]; bits != 0; bits &= bits - 1)
@@ -75,9 +79,8 @@ std::size_t slots_of(const std::uint64_t* mask, std::size_t words, std::int32_t*
 
 } // namespace
 
-DELTASPH_PAIR_LOOP void CellBlock::gather(const NeighbourGrid& grid, int cell,
-                                          const PerAxis<const double*>& r,
-                                          const OtherPoints* sides) {
+void CellBlock::gather(const NeighbourGrid& grid, int cell, const PerAxis<const double*>& r,
+                       const OtherPoints* sides) {
   size = 0;
   runs.clear();
   sided = sides != nullptr;
@@ -138,34 +141,34 @@ void CellBlock::make_room(NeighbourList& out) const {
   out.r2 = r2.data();
 }
 
-DELTASPH_PAIR_LOOP void CellBlock::neighbours_of(double xi, double yi, double support2,
-                                                 NeighbourList& out) const {
+void CellBlock::neighbours_of(double xi, double yi, double support2, NeighbourList& out) const {
   make_room(out);
-  // Two loops: the distances vectorise; the compaction then appends without branches
-  // (the slot is always written, the count moves on a hit).
-  std::size_t begin = 0;
-  for (const Run& run : runs) {
-    displacements(xi, yi, x.data(), y.data(), run.shift_x, run.shift_y, begin, run.end, dx.data(),
-                  dy.data(), r2.data());
-    begin = run.end;
-  }
-  // Then one bit per slot, and the slots of the bits: the list in ascending slots.
-  if (sided)
-    hit_mask<true>(size, support2, r2.data(), dx.data(), dy.data(), normal_x.data(),
-                   normal_y.data(), plane.data(), out.mask.data());
-  else
-    hit_mask<false>(size, support2, r2.data(), nullptr, nullptr, nullptr, nullptr, nullptr,
-                    out.mask.data());
-  out.size = slots_of(out.mask.data(), mask_words(), out.slot.data());
+  in_chosen_instruction_set([&]() __attribute__((always_inline)) {
+    // Two loops: the distances vectorise; the compaction then appends without branches
+    // (the slot is always written, the count moves on a hit).
+    std::size_t begin = 0;
+    for (const Run& run : runs) {
+      displacements(xi, yi, x.data(), y.data(), run.shift_x, run.shift_y, begin, run.end, dx.data(),
+                    dy.data(), r2.data());
+      begin = run.end;
+    }
+    // Then one bit per slot, and the slots of the bits: the list in ascending slots.
+    if (sided)
+      hit_mask<true>(size, support2, r2.data(), dx.data(), dy.data(), normal_x.data(),
+                     normal_y.data(), plane.data(), out.mask.data());
+    else
+      hit_mask<false>(size, support2, r2.data(), nullptr, nullptr, nullptr, nullptr, nullptr,
+                      out.mask.data());
+    out.size = slots_of(out.mask.data(), mask_words(), out.slot.data());
+  });
 }
 
 void CellBlock::mark(const NeighbourList& list, std::size_t words, std::uint64_t* mask) {
   std::copy_n(list.mask.data(), words, mask);
 }
 
-DELTASPH_PAIR_LOOP void CellBlock::listed_neighbours(double xi, double yi,
-                                                     const std::uint64_t* mask,
-                                                     NeighbourList& out) const {
+void CellBlock::listed_neighbours(double xi, double yi, const std::uint64_t* mask,
+                                  NeighbourList& out) const {
   make_room(out);
   // The slots come out ascending, so the runs are walked once alongside.
   const Run* run = runs.data();

@@ -5,6 +5,7 @@
 #include "density_gradient.hpp"
 #include "fluid_rhs.hpp"
 #include "ghost_traction.hpp"
+#include "instruction_set.hpp"
 #include "parallel.hpp"
 #include "phase_clock.hpp"
 
@@ -40,6 +41,8 @@ Simulation::Simulation(const Case& c, FluidParticles particles, std::vector<Soli
       time_step_(choose_time_step(c)),
       tracker_interpolation_(c.domain, scheme_.kernel.support(), grid_pad(c)),
       grid_(c.domain, scheme_.kernel.support(), grid_pad(c)), exchange_(std::move(exchange)) {
+  // Chosen here, before any pass: a bad DELTASPH_ISA stops the run before it starts.
+  pair_loop_instruction_set();
   ghosts_.layout(solids_, c.fluid.rho0 * c.resolution.dx * c.resolution.dx);
   ghost_sight_planes_ = ghosts_.sight_planes(c.h());
   TrackerSeeds seeds = seed_trackers(c, solids_);

@@ -18,7 +18,8 @@ add_executable(core_tests
   test_ghost_density.cpp
   test_body_clearance.cpp
   test_force_statistics.cpp
-  test_surface_stress.cpp)
+  test_surface_stress.cpp
+  test_instruction_sets.cpp)
 target_link_libraries(core_tests PRIVATE deltasph_core Catch2::Catch2)
 catch_discover_tests(core_tests TEST_PREFIX "core: ")
 

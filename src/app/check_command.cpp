@@ -9,6 +9,7 @@
 #include "geometry/case_scene.hpp"
 #include "geometry/scene.hpp"
 #include "initial_conditions.hpp"
+#include "instruction_set.hpp"
 #include "output_frames.hpp"
 #include "time_step.hpp"
 #include "trackers.hpp"
@@ -58,6 +59,11 @@ int check_command(const Options& options) {
               "delta = %.4g\n",
               shifting_name(c.scheme.shifting), corner_continuity_name(c.scheme.corner_continuity),
               extension.c_str(), c.scheme.delta);
+  std::string sets;
+  for (InstructionSet set : instruction_sets_here())
+    sets += (sets.empty() ? "" : ", ") + std::string(instruction_set_name(set));
+  std::printf("  pair loops: %s (this CPU runs %s; DELTASPH_ISA chooses; the same bits in each)\n",
+              instruction_set_name(pair_loop_instruction_set()), sets.c_str());
   if (c.trackers.enabled())
     std::printf("  trackers: %zu (spacing %.4g m, %d bands)\n", seed_trackers(c, solids).size(),
                 c.trackers.spacing, c.trackers.bands);

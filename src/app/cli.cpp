@@ -70,6 +70,10 @@ number of ranks. SIGTERM to the ranks (or one of them): all checkpoint and exit
 143, and so does mpirun; to mpirun itself: the same, but mpirun exits 1 and kills
 the ranks 1 s later unless OMPI_MCA_odls_base_sigkill_timeout=30 is set for it.
 
+Environment: DELTASPH_ISA=baseline|avx2|avx512 picks the instruction set of the
+pair loops (default: the widest this CPU runs; `check` shows it); each gives the
+same bits, only the speed differs.
+
 Exit status: 0 done, 1 bad input (the message names the file, key or line),
 2 the run diverged (the message gives the time and the first bad particle; the
 last good checkpoint is kept), 130 or 143 stopped by SIGINT or SIGTERM after

@@ -16,6 +16,7 @@
 #include "geometry/case_scene.hpp"
 #include "initial_conditions.hpp"
 #include "input_error.hpp"
+#include "instruction_set.hpp"
 #include "ledger_h5.hpp"
 #include "ledger_plots.hpp"
 #include "output_frames.hpp"
@@ -240,6 +241,7 @@ RunOutcome run_case(const io::LoadedCase& loaded, const std::filesystem::path& o
   summary.trackers = sim.tracker_count();
   summary.dt = ts.dt;
   summary.threads = thread_count();
+  summary.instruction_set = instruction_set_name(pair_loop_instruction_set());
   summary.ranks = rank_count();
   summary.restarted_from_step = restart ? sim.step_index() : -1;
   // Frames every time.vtu_every and pictures every time.png_every, and both at the end.

@@ -19,6 +19,12 @@ expect_status("missing case file exits 1" 1 "nope.toml: cannot open" ${app} chec
 expect_status("negative dx exits 1" 1 "resolution.dx: must be positive" ${app} run ${tg} --set resolution.dx=-0.1 --out ${work}/neg)
 expect_status("unknown option exits 1" 1 "unknown option --frobnicate" ${app} run --frobnicate)
 expect_status("check prints counts and cost" 0 "10000 fluid.*dt = .*cost" ${app} check ${tg})
+expect_status("check names the pair loops' instruction set, DELTASPH_ISA's when set" 0
+              "pair loops: baseline \\(this CPU runs baseline"
+              env DELTASPH_ISA=baseline ${app} check ${tg})
+expect_status("an unknown DELTASPH_ISA exits 1 naming it and the sets" 1
+              "DELTASPH_ISA=sse9: not an instruction set this build and CPU run; one of baseline"
+              env DELTASPH_ISA=sse9 ${app} run ${tg} --out ${work}/isa)
 expect_status("check shows the scheme's shifting, delta_plus by default" 0 "scheme: shifting = delta_plus, corner_continuity = body, viscous_extension = u0m"
               ${app} check ${tg})
 expect_status("check shows the paper's scheme where the case names it" 0 "scheme: shifting = none, corner_continuity = mirror, viscous_extension = u0m"
