@@ -27,13 +27,6 @@ bool runs_here(InstructionSet set) {
 #endif
 }
 
-std::string list_of(const std::vector<InstructionSet>& sets) {
-  std::string list;
-  for (InstructionSet s : sets)
-    list += (list.empty() ? "" : ", ") + std::string(instruction_set_name(s));
-  return list;
-}
-
 InstructionSet from_environment() {
   const std::vector<InstructionSet> here = instruction_sets_here();
   const char* named = std::getenv("DELTASPH_ISA");
@@ -43,7 +36,8 @@ InstructionSet from_environment() {
     if (instruction_set_name(s) == std::string(named))
       return s;
   throw InputError("DELTASPH_ISA=" + std::string(named) +
-                   ": not an instruction set this build and CPU run; one of " + list_of(here));
+                   ": not an instruction set this build and CPU run; one of " +
+                   instruction_sets_here_named());
 }
 
 } // namespace
@@ -69,6 +63,13 @@ std::vector<InstructionSet> instruction_sets_here() {
   return here;
 }
 
+std::string instruction_sets_here_named() {
+  std::string list;
+  for (InstructionSet s : instruction_sets_here())
+    list += (list.empty() ? "" : ", ") + std::string(instruction_set_name(s));
+  return list;
+}
+
 InstructionSet choose_pair_loop_instruction_set() {
   const InstructionSet set = from_environment();
   chosen_pair_loop_instruction_set.store(static_cast<int>(set), std::memory_order_relaxed);
@@ -79,7 +80,7 @@ void set_pair_loop_instruction_set(InstructionSet set) {
   const std::vector<InstructionSet> here = instruction_sets_here();
   if (std::find(here.begin(), here.end(), set) == here.end())
     throw std::invalid_argument(std::string("instruction set ") + instruction_set_name(set) +
-                                ": not run here; one of " + list_of(here));
+                                ": not run here; one of " + instruction_sets_here_named());
   chosen_pair_loop_instruction_set.store(static_cast<int>(set), std::memory_order_relaxed);
 }
 

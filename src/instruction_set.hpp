@@ -23,6 +23,8 @@ enum class InstructionSet { baseline, avx2, avx512 };
 const char* instruction_set_name(InstructionSet set);
 // The sets compiled into this build that this CPU runs, narrowest first.
 std::vector<InstructionSet> instruction_sets_here();
+// Their names, "baseline, avx2, avx512".
+std::string instruction_sets_here_named();
 // The set the loops run: at the first call, DELTASPH_ISA's if the environment names one
 // (InputError for a name that is unknown or that this CPU or build lacks, with the list),
 // the widest of instruction_sets_here() otherwise. Called once per particle and list,

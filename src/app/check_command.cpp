@@ -41,6 +41,7 @@ int check_command(const Options& options) {
     ghosts += s.ghost_count();
   const double particles = static_cast<double>(scene.fluid.size() + ghosts);
   const double updates = 4.0 * particles * static_cast<double>(ts.steps);
+  const InstructionSet pair_loops = pair_loop_instruction_set(); // DELTASPH_ISA checked
   std::printf("case %s (%s): valid\n", c.name.c_str(), loaded.source.c_str());
   std::printf("  particles: %zu fluid, %zu ghost\n", scene.fluid.size(), ghosts);
   for (const geometry::Solid& s : scene.solids)
@@ -59,11 +60,8 @@ int check_command(const Options& options) {
               "delta = %.4g\n",
               shifting_name(c.scheme.shifting), corner_continuity_name(c.scheme.corner_continuity),
               extension.c_str(), c.scheme.delta);
-  std::string sets;
-  for (InstructionSet set : instruction_sets_here())
-    sets += (sets.empty() ? "" : ", ") + std::string(instruction_set_name(set));
   std::printf("  pair loops: %s (this CPU runs %s; DELTASPH_ISA chooses; the same bits in each)\n",
-              instruction_set_name(pair_loop_instruction_set()), sets.c_str());
+              instruction_set_name(pair_loops), instruction_sets_here_named().c_str());
   if (c.trackers.enabled())
     std::printf("  trackers: %zu (spacing %.4g m, %d bands)\n", seed_trackers(c, solids).size(),
                 c.trackers.spacing, c.trackers.bands);
