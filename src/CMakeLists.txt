@@ -21,6 +21,7 @@ add_library(deltasph_core
   probes.cpp
   runge_kutta.cpp
   simulation.cpp
+  simulation_readings.cpp
   solid.cpp
   surface_stress.cpp
   time_step.cpp
