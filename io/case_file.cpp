@@ -357,6 +357,8 @@ Case read_case(CaseReader& in, const std::filesystem::path& directory) {
   c.scheme.shifting = named_choice(in, "scheme.shifting", shifting_laws(), "shifting");
   c.scheme.corner_continuity =
       named_choice(in, "scheme.corner_continuity", corner_continuity_laws(), "corner continuity");
+  c.scheme.wall_transport =
+      named_choice(in, "scheme.wall_transport", wall_transport_laws(), "wall transport");
 
   for (int a = 0; a < dim; ++a) {
     if (!c.domain.periodic[a])

@@ -38,6 +38,9 @@ const std::vector<KeySpec>& case_schema() {
       {"scheme.corner_continuity", T::text, "\"body\"", "",
        "continuity's ghost velocity at ghosts within 2h of two faces (corners, thin tips): "
        "body (the body's velocity, the default) or mirror (the free-slip mirror, the paper's)"},
+      {"scheme.wall_transport", T::text, "\"no_penetration\"", "",
+       "transport velocity within dx/2 of a surface: no_penetration (its motion into the "
+       "surface taken out, the default) or fluid (carried as elsewhere, the paper's)"},
       {"time.end", T::real, nullptr, "s", "end time (required)"},
       {"time.ledger_every_steps", T::integer, "10", "steps", "ledger sample interval"},
       {"time.vtu_every", T::real, nullptr, "s",

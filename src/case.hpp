@@ -8,6 +8,7 @@
 #include "domain.hpp"
 #include "shifting.hpp"
 #include "viscous_extension.hpp"
+#include "wall_transport.hpp"
 
 #include <string>
 #include <vector>
@@ -47,8 +48,9 @@ struct Case {
     double cfl = 1.0; // acoustic Courant number on h / c0
     bool delta_renormalised = true;
     ViscousExtension viscous_extension = ViscousExtension::u0m;
-    Shifting shifting = Shifting::delta_plus;                    // none: the paper's scheme
-    CornerContinuity corner_continuity = CornerContinuity::body; // mirror: the paper's
+    Shifting shifting = Shifting::delta_plus;                     // none: the paper's scheme
+    CornerContinuity corner_continuity = CornerContinuity::body;  // mirror: the paper's
+    WallTransport wall_transport = WallTransport::no_penetration; // fluid: the paper's
   } scheme;
 
   struct Time {

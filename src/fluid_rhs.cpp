@@ -117,6 +117,8 @@ std::vector<double> fluid_rhs_partials(const SchemeParameters& scheme, const Nei
   const bool shifting = scheme.shifting != Shifting::none;
   const double* shift_x = shifting ? fields.shift_velocity[0].data() : nullptr;
   const double* shift_y = shifting ? fields.shift_velocity[1].data() : nullptr;
+  const bool no_penetration = scheme.wall_transport == WallTransport::no_penetration;
+  const bool transported = shifting || no_penetration; // carried by other than u
   const std::size_t slots = fluid_rhs_slots(solid_count);
   const FluidPairInputs pair_inputs{kernel, K, ux, uy, rho, p, V, grad_x, grad_y};
 
@@ -126,7 +128,7 @@ std::vector<double> fluid_rhs_partials(const SchemeParameters& scheme, const Nei
         const Vec ui(ux[i], uy[i]);
         const double rho_i = rho[i], p_i = p[i], V_i = V[i];
         const Vec grad_i = renormalised ? Vec(grad_x[i], grad_y[i]) : Vec::Zero();
-        const Vec shift = shifting ? Vec(shift_x[i], shift_y[i]) : Vec::Zero();
+        Vec shift = shifting ? Vec(shift_x[i], shift_y[i]) : Vec::Zero();
         ParticleSums sum = in_chosen_instruction_set([&]() __attribute__((always_inline)) {
           return renormalised ? fluid_pair_sums<true>(pair_inputs, i, fluid)
                               : fluid_pair_sums<false>(pair_inputs, i, fluid);
@@ -134,6 +136,7 @@ std::vector<double> fluid_rhs_partials(const SchemeParameters& scheme, const Nei
         // Ghost neighbours: u_g^C in continuity, p_g in the pressure term, u_g^V in the
         // viscous term (section II-A). A ghost carries no density gradient of its own, so
         // psi_ji uses <grad rho>_i alone, which keeps D_i exact for linear density fields.
+        NearestSurface surface; // for the transport at the walls (wall_transport.hpp)
         for (std::size_t k = 0; k < ghost.size; ++k) {
           const std::int32_t s = ghost.slot[k];
           const std::int32_t j = ghost.j[s];
@@ -146,6 +149,9 @@ std::vector<double> fluid_rhs_partials(const SchemeParameters& scheme, const Nei
           const Vec uC_ji = Vec(ghosts.u_C[0][j], ghosts.u_C[1][j]) - ui;
           const Vec uV_ji = Vec(ghosts.u_V[0][j], ghosts.u_V[1][j]) - ui;
           const Vec u_B(ghosts.u_B[0][j], ghosts.u_B[1][j]);
+          if (no_penetration)
+            surface.consider(r_ij, 0.5 * ghosts.mirror_distance[j],
+                             Vec(ghosts.normal[0][j], ghosts.normal[1][j]), u_B);
           const double continuity = divergence_term(uC_ji, gradW) * Vj;
           sum.divergence += continuity;
           sum.diffusion +=
@@ -172,8 +178,11 @@ std::vector<double> fluid_rhs_partials(const SchemeParameters& scheme, const Nei
         const double drho = -rho_i * sum.divergence + delta_coefficient * sum.diffusion; // eq. (1)
         const Vec du = (-sum.pressure_force + mu * sum.viscous_force) / rho_i + g;       // eq. (1)
         const double m = mass[i];
-        if (shifting) {
-          // Carried by u + du_shift, its fields unchanged (shifting.hpp): only E_P sees it.
+        if (no_penetration)
+          shift += no_penetration_correction(ui + shift, surface, scheme.wall_layer);
+        if (transported) {
+          // Carried by u + du_shift (with the walls' correction), its fields unchanged
+          // (shifting.hpp, wall_transport.hpp): only E_P sees it.
           for (int a = 0; a < dim; ++a)
             dydt.r[a][i] = ui[a] + shift[a];
           power[kPshift] -= m * g.dot(shift);

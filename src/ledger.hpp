@@ -24,7 +24,9 @@
 // With particle shifting (shifting.hpp) the particle moves with u_i + s_i and keeps its
 // fields, so E_K and E_C do not see it and dE_P/dt = -sum m_i g . (u_i + s_i) gains
 //      P_shift = -sum m_i g . s_i,
-// the work of gravity along the shifts, of either sign. The identity becomes
+// the work of gravity along the shifts, of either sign. The walls' no-penetration
+// transport (wall_transport.hpp) is one more such departure c_i of the transport velocity
+// from u_i, fields kept, so s_i above stands for the shift plus c_i. The identity becomes
 // dE_M/dt + dE_C/dt - P_V - P_delta - P_shift = Ps, and with W_shift = int P_shift the
 // balance of eq. (21) gains -W_shift (LedgerRow).
 #pragma once

@@ -6,6 +6,7 @@
 #include "kernel.hpp"
 #include "shifting.hpp"
 #include "viscous_extension.hpp"
+#include "wall_transport.hpp"
 
 namespace dsph {
 
@@ -23,6 +24,10 @@ struct SchemeParameters {
   ShiftingLaw shift;
   // u_g^C at the ghosts at two faces (viscous_extension.hpp): mirror is the paper's.
   CornerContinuity corner_continuity = CornerContinuity::mirror;
+  // The transport velocity within dx/2 of a surface (wall_transport.hpp): fluid is the
+  // paper's; wall_layer = dx/2.
+  WallTransport wall_transport = WallTransport::fluid;
+  double wall_layer = 0.0;
 
   // K = 2 (n + 2) of eq. (2).
   static constexpr double viscous_K = 2.0 * (dim + 2);

@@ -24,6 +24,8 @@ SchemeParameters make_scheme(const Case& c) {
   s.delta_renormalised = c.scheme.delta_renormalised;
   s.shifting = c.scheme.shifting;
   s.corner_continuity = c.scheme.corner_continuity;
+  s.wall_transport = c.scheme.wall_transport;
+  s.wall_layer = 0.5 * c.resolution.dx;
   if (s.shifting != Shifting::none)
     s.shift = ShiftingLaw(s.kernel, c.resolution.dx, c.reference.U);
   return s;

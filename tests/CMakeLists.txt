@@ -19,7 +19,8 @@ add_executable(core_tests
   test_body_clearance.cpp
   test_force_statistics.cpp
   test_surface_stress.cpp
-  test_instruction_sets.cpp)
+  test_instruction_sets.cpp
+  test_wall_transport.cpp)
 target_link_libraries(core_tests PRIVATE deltasph_core Catch2::Catch2)
 catch_discover_tests(core_tests TEST_PREFIX "core: ")
 

@@ -54,25 +54,54 @@ TEST_CASE("Ledger identities hold to 1e-10 at every stage for each viscous exten
   }
 }
 
-TEST_CASE("With delta_plus shifting the identity holds to 1e-10 at every stage, P_shift in it") {
-  // The moving, turning ellipse under gravity (P_shift = -sum m g . du_shift), with
-  // fluid-ghost pairs on every side of the body.
+namespace {
+
+// The moving, turning ellipse under gravity, with fluid-ghost pairs on every side of the
+// body, stepped 12 times with the stage checks on: the identity's and eq. (17)'s worst
+// relative residuals, and the largest |P_shift| against the largest term of a stage.
+struct TransportPowers {
+  double identity = 0.0, eq17 = 0.0, largest_shift = 0.0, largest_scale = 0.0, W_shift = 0.0;
+};
+
+TransportPowers transport_powers(Shifting shifting, WallTransport walls) {
   Case c = moving_body_case(ViscousExtension::u0m);
-  c.scheme.shifting = Shifting::delta_plus;
+  c.scheme.shifting = shifting;
+  c.scheme.wall_transport = walls;
   Simulation sim = make_simulation(c);
-  double largest_shift = 0.0, largest_scale = 0.0;
+  TransportPowers t;
   sim.set_stage_observer([&](double, const StagePowers& p) {
-    largest_shift = std::max(largest_shift, std::abs(p.P_shift));
-    largest_scale = std::max(largest_scale, p.scale());
+    t.largest_shift = std::max(t.largest_shift, std::abs(p.P_shift));
+    t.largest_scale = std::max(t.largest_scale, p.scale());
   });
   for (int s = 0; s < 12; ++s)
     sim.step(true);
-  CHECK(sim.max_relative_identity_residual() < 1e-10);
-  CHECK(sim.max_relative_eq17_residual() < 1e-10);
+  t.identity = sim.max_relative_identity_residual();
+  t.eq17 = sim.max_relative_eq17_residual();
+  t.W_shift = sim.sampled_row().W_shift;
   // Without P_shift in the identity its residual would be this large.
-  WARN("largest |P_shift| " << largest_shift << " against a largest term " << largest_scale);
-  CHECK(largest_shift > 1e-6 * largest_scale);
-  CHECK(sim.sampled_row().W_shift != 0.0);
+  WARN("largest |P_shift| " << t.largest_shift << " against a largest term " << t.largest_scale);
+  return t;
+}
+
+} // namespace
+
+TEST_CASE("With delta_plus shifting the identity holds to 1e-10 at every stage, P_shift in it") {
+  // P_shift = -sum m g . du_shift.
+  const TransportPowers t = transport_powers(Shifting::delta_plus, WallTransport::fluid);
+  CHECK(t.identity < 1e-10);
+  CHECK(t.eq17 < 1e-10);
+  CHECK(t.largest_shift > 1e-6 * t.largest_scale);
+  CHECK(t.W_shift != 0.0);
+}
+
+TEST_CASE("With the walls' no-penetration transport the identity holds to 1e-10 at every "
+          "stage, its power in P_shift") {
+  // Without shifting P_shift is the work of gravity along the walls' correction alone,
+  // -sum m g . c_i (wall_transport.hpp).
+  const TransportPowers t = transport_powers(Shifting::none, WallTransport::no_penetration);
+  CHECK(t.identity < 1e-10);
+  CHECK(t.eq17 < 1e-10);
+  CHECK(t.largest_shift > 1e-6 * t.largest_scale);
 }
 
 namespace {

@@ -25,13 +25,16 @@ expect_status("check names the pair loops' instruction set, DELTASPH_ISA's when 
 expect_status("an unknown DELTASPH_ISA exits 1 naming it and the sets" 1
               "DELTASPH_ISA=sse9: not an instruction set this build and CPU run; one of baseline"
               env DELTASPH_ISA=sse9 ${app} run ${tg} --out ${work}/isa)
-expect_status("check shows the scheme's shifting, delta_plus by default" 0 "scheme: shifting = delta_plus, corner_continuity = body, viscous_extension = u0m"
+expect_status("check shows the scheme's shifting, delta_plus by default" 0 "scheme: shifting = delta_plus, corner_continuity = body, wall_transport = no_penetration, viscous_extension = u0m"
               ${app} check ${tg})
-expect_status("check shows the paper's scheme where the case names it" 0 "scheme: shifting = none, corner_continuity = mirror, viscous_extension = u0m"
-              ${app} check ${tg} --set scheme.shifting=none --set scheme.corner_continuity=mirror)
+expect_status("check shows the paper's scheme where the case names it" 0 "scheme: shifting = none, corner_continuity = mirror, wall_transport = fluid, viscous_extension = u0m"
+              ${app} check ${tg} --set scheme.shifting=none --set scheme.corner_continuity=mirror --set scheme.wall_transport=fluid)
 expect_status("an unknown corner continuity exits 1 with the known ones" 1
               "scheme.corner_continuity.*unknown corner continuity 'free' [(]known: body, mirror[)]"
               ${app} check ${tg} --set scheme.corner_continuity=free)
+expect_status("an unknown wall transport exits 1 with the known ones" 1
+              "scheme.wall_transport.*unknown wall transport 'slip' [(]known: no_penetration, fluid[)]"
+              ${app} check ${tg} --set scheme.wall_transport=slip)
 # A case that names no background pressure gets the flow's default, and check says why;
 # one that names it keeps it.
 expect_status("check prints the default background pressure and why" 0
@@ -138,8 +141,17 @@ add_test(NAME "app: the defaults hold the cylinder's fluid at D/dx = 8 and 10 to
          COMMAND sh -c "bash \"$0\" \"$1\" \"$2\" \"$3\"8 --set resolution.D_over_dx=8 --set trackers.spacing=0.2 --threads 2 &&
                         bash \"$0\" \"$1\" \"$2\" \"$3\"10 --set resolution.D_over_dx=10 --set trackers.spacing=0.2 --threads 2"
                  ${here}/solids_hold.sh ${app} ${cases}/cylinder.toml ${work}/cylinder_holds)
+# Thin ends, whose radius of curvature is about a particle spacing or less: the paper's
+# ellipse at D/dx = 16 (ends of radius 1.3 dx) to tU/D = 25 and the NACA 0012's nose
+# (0.44 dx at chord/dx = 40) to tU/c = 3. Measured: deepest 0.21 dx and 0.03 dx, no
+# entry; with scheme.wall_transport = fluid 0.67 dx (18 entries) and 0.77 dx (17 by tU/c = 6).
+add_test(NAME "app: the defaults hold the fluid at thin ends: the ellipse at D/dx = 16 to tU/D = 25, the NACA 0012 at chord/dx = 40"
+         COMMAND sh -c "bash \"$0\" \"$1\" \"$2\" \"$3\"16 --set resolution.D_over_dx=16 --set trackers.spacing=0.2 --threads 2 &&
+                        bash \"$0\" \"$1\" \"$4\" \"$3\"naca --set time.end=3 --threads 2"
+                 ${here}/solids_hold.sh ${app} ${cases}/ellipse.toml ${work}/thin_ends_hold ${cases}/naca0012.toml)
 set_tests_properties("app: the defaults hold a square's fluid (90-degree corners, D/dx = 30, to tU/D = 5), its drag without acoustic noise"
                      "app: the defaults hold the cylinder's fluid at D/dx = 8 and 10 to tU/D = 18"
+                     "app: the defaults hold the fluid at thin ends: the ellipse at D/dx = 16 to tU/D = 25, the NACA 0012 at chord/dx = 40"
                      PROPERTIES PROCESSORS 2 TIMEOUT 900)
 
 # A run writes particles.pvd and body.pvd listing every .vtu it wrote, at time.vtu_every,

@@ -11,9 +11,9 @@
 source "$(dirname "$0")/common.sh" "$@"
 shift 3
 run_case=$case
-if grep -q '^p_background\|^shifting = \|^corner_continuity = ' "$case"; then
+if grep -q '^p_background\|^shifting = \|^corner_continuity = \|^wall_transport = ' "$case"; then
   run_case=$work/defaults.toml
-  grep -v '^p_background\|^shifting = \|^corner_continuity = ' "$case" > "$run_case"
+  grep -v '^p_background\|^shifting = \|^corner_continuity = \|^wall_transport = ' "$case" > "$run_case"
 fi
 "$app" run "$run_case" --out "$work/run" --set render.enabled=false \
   --set time.vtu_every=0 --set time.checkpoint_every=0 "$@" 2> "$work/run.log" ||
