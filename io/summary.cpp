@@ -83,6 +83,10 @@ void write_summary(const std::filesystem::path& path, const RunSummary& s) {
                            {"particles", s.velocity_noise_particles},
                            {"where", "fluid with |omega| >= U / L, at the end"}};
   j["trackers"] = {{"count", s.trackers}, {"projections", s.tracker_projections}};
+  if (!s.wall_transport.empty())
+    j["wall_transport"] = {{"law", s.wall_transport},
+                           {"held_particle_stages", s.transport_held_particle_stages},
+                           {"held_most_at_a_stage", s.transport_held_most_at_a_stage}};
   if (s.restarted_from_step >= 0)
     j["restarted_from_step"] = s.restarted_from_step;
   if (!s.last_checkpoint.empty())

@@ -48,11 +48,15 @@ struct RunSummary {
   std::size_t velocity_noise_particles = 0;
   std::size_t trackers = 0;
   long long tracker_projections = 0; // trackers moved out of a body or back into the tank
-  long restarted_from_step = -1;     // -1: not a restart
-  std::string last_checkpoint;       // empty: none written
-  int threads = 1;                   // a rank
-  std::string instruction_set;       // the pair loops' (instruction_set.hpp)
-  int ranks = 1;                     // MPI ranks the run was cut among
+  // The walls' transport (wall_transport.hpp): its law, and the fluid particles whose
+  // transport it corrected, summed over the Runge-Kutta stages and the most at one.
+  std::string wall_transport;
+  long long transport_held_particle_stages = 0, transport_held_most_at_a_stage = 0;
+  long restarted_from_step = -1; // -1: not a restart
+  std::string last_checkpoint;   // empty: none written
+  int threads = 1;               // a rank
+  std::string instruction_set;   // the pair loops' (instruction_set.hpp)
+  int ranks = 1;                 // MPI ranks the run was cut among
   // Max over mean of the ranks' stage times less their exchanges (1 for one rank).
   double rank_imbalance = 1.0;
   long repartitions = 0; // times the ranks' tiles were cut again to follow the load

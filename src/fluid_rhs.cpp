@@ -13,7 +13,8 @@ namespace dsph {
 
 namespace {
 
-enum FluidSlot { kEM, kEC, kPV, kPdelta, kPshift, kFluidSlots };
+// kHeld: a count, the particles whose transport the walls corrected (wall_transport.hpp).
+enum FluidSlot { kEM, kEC, kPV, kPdelta, kPshift, kHeld, kFluidSlots };
 // Per solid: the 8 boundary powers in the order of BoundaryPowers, then Fp, Fv.
 enum SolidSlot {
   kPsV,
@@ -178,8 +179,13 @@ std::vector<double> fluid_rhs_partials(const SchemeParameters& scheme, const Nei
         const double drho = -rho_i * sum.divergence + delta_coefficient * sum.diffusion; // eq. (1)
         const Vec du = (-sum.pressure_force + mu * sum.viscous_force) / rho_i + g;       // eq. (1)
         const double m = mass[i];
-        if (no_penetration)
-          shift += no_penetration_correction(ui + shift, surface, scheme.wall_layer);
+        if (no_penetration) {
+          const Vec held = no_penetration_correction(ui + shift, surface, scheme.wall_layer);
+          if (held[0] != 0.0 || held[1] != 0.0) {
+            shift += held;
+            power[kHeld] += 1.0;
+          }
+        }
         if (transported) {
           // Carried by u + du_shift (with the walls' correction), its fields unchanged
           // (shifting.hpp, wall_transport.hpp): only E_P sees it.
@@ -209,6 +215,7 @@ StagePowers stage_powers(const std::vector<double>& sums, std::size_t solid_coun
   powers.P_V = sums[kPV];
   powers.P_delta = sums[kPdelta];
   powers.P_shift = sums[kPshift];
+  powers.transport_held = static_cast<std::int64_t>(sums[kHeld]);
   powers.solid.resize(solid_count);
   powers.force.resize(solid_count);
   for (std::size_t s = 0; s < solid_count; ++s) {

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 namespace dsph {
@@ -45,7 +46,9 @@ struct StagePowers {
   double dEC_dt = 0.0;
   double P_V = 0.0;
   double P_delta = 0.0;
-  double P_shift = 0.0;              // what shifting puts into E_M + E_C (ledger.hpp); 0 without it
+  double P_shift = 0.0; // what shifting puts into E_M + E_C (ledger.hpp); 0 without it
+  // Fluid particles whose transport the walls corrected (wall_transport.hpp): a count.
+  std::int64_t transport_held = 0;
   BoundaryPowers boundary;           // all solids together
   std::vector<BoundaryPowers> solid; // per solid, bodies then walls
   std::vector<SolidForce> force;     // per solid

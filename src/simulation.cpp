@@ -175,6 +175,11 @@ void Simulation::evaluate(double t, const std::vector<double>& y_flat,
   last_powers_ = std::move(powers);
   const StagePowers& p = last_powers_;
   ++stages_evaluated_;
+  if (in_step_) {
+    transport_held_.particle_stages += p.transport_held;
+    transport_held_.most_at_a_stage =
+        std::max<long long>(transport_held_.most_at_a_stage, p.transport_held);
+  }
   // A start from rest has every term near zero at first (4e-11 W/m at the cylinder's
   // first step), where round-off of sums of far larger pair terms would read as a large
   // relative residual: the scale is at least a thousandth of rho0 U^3 L.
@@ -287,6 +292,7 @@ SimulationSnapshot Simulation::snapshot() const {
   s.initial = initial_;
   s.extension_counts = extension_counts_;
   s.tracker_projections = tracker_projections_;
+  s.transport_held = transport_held_;
   s.max_identity_residual = max_identity_residual_;
   s.max_eq17_residual = max_eq17_residual_;
   s.stages_evaluated = stages_evaluated_;
@@ -306,6 +312,7 @@ void Simulation::restore(const SimulationSnapshot& s) {
   initial_ = s.initial;
   extension_counts_ = s.extension_counts;
   tracker_projections_ = s.tracker_projections;
+  transport_held_ = s.transport_held;
   max_identity_residual_ = s.max_identity_residual;
   max_eq17_residual_ = s.max_eq17_residual;
   stages_evaluated_ = s.stages_evaluated;

@@ -41,6 +41,12 @@ double grid_pad(const Case& c);
 
 // Everything the following steps depend on, and the counters a run reports: restoring
 // it into a Simulation of the same case continues the run bit for bit.
+// The fluid particles whose transport the walls corrected (wall_transport.hpp), over the
+// Runge-Kutta stages of the steps: their sum, and the most at one stage.
+struct TransportHeld {
+  long long particle_stages = 0, most_at_a_stage = 0;
+};
+
 struct SimulationSnapshot {
   double t = 0.0;
   long step = 0;
@@ -49,6 +55,7 @@ struct SimulationSnapshot {
   Energies initial;
   ExtensionCounts extension_counts;
   long tracker_projections = 0;
+  TransportHeld transport_held;
   double max_identity_residual = 0.0;
   double max_eq17_residual = 0.0;
   long stages_evaluated = 0;
@@ -124,6 +131,7 @@ public:
   std::size_t tracker_count() const { return layout_.trackers(); }
   const std::vector<int>& tracker_bands() const { return tracker_bands_; }
   long tracker_projections() const { return tracker_projections_; }
+  const TransportHeld& transport_held() const { return transport_held_; }
 
   SimulationSnapshot snapshot() const;
   // Throws std::invalid_argument if the snapshot's arrays do not fit this simulation's
@@ -221,6 +229,7 @@ private:
   PerAxis<std::vector<double>> tracker_velocity_;
   TrackerInterpolation tracker_interpolation_;
   long tracker_projections_ = 0;
+  TransportHeld transport_held_;
   // Each particle's tile at the step's sort by cell: the stages of a step sum their
   // powers per home tile (neighbour_loop.hpp), as a rank that owns the tile through the
   // step would. Evaluations outside a step (frames, rows) sum per tile of the cell now,

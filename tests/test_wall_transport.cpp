@@ -43,7 +43,7 @@ TEST_CASE("Within dx/2 of a surface a particle is not carried into it, in propor
     fluid.push_back(x[i], u[i], 1.0, dx * dx);
   Simulation sim(c, fluid, solids);
   std::vector<double> dydt;
-  sim.derivative(dydt);
+  const StagePowers powers = sim.derivative(dydt);
   const StateView<const double> rate(sim.layout(), dydt.data());
   for (std::size_t i = first_test; i < x.size(); ++i) {
     const std::size_t k = (i - first_test) % heights.size();
@@ -61,4 +61,6 @@ TEST_CASE("Within dx/2 of a surface a particle is not carried into it, in propor
   // The law does act: at the surface the motion into it is gone.
   const Vec at_surface(rate.r[0][first_test + 1], rate.r[1][first_test + 1]);
   CHECK(std::abs((at_surface - u_B).dot(n)) < 1e-12);
+  // Counted: the six test particles below dx/2 moving into the plate, and no other.
+  CHECK(powers.transport_held == 6);
 }

@@ -96,6 +96,8 @@ void write_run_checkpoint(const std::filesystem::path& path, const std::string& 
   r.integers["shepard_fallbacks"] = s.extension_counts.shepard;
   r.integers["mirror_nodes_without_fluid"] = s.extension_counts.empty;
   r.integers["tracker_projections"] = s.tracker_projections;
+  r.integers["transport_held_particle_stages"] = s.transport_held.particle_stages;
+  r.integers["transport_held_most_at_a_stage"] = s.transport_held.most_at_a_stage;
   r.scalars["max_relative_identity_residual"] = s.max_identity_residual;
   r.scalars["max_relative_eq17_residual"] = s.max_eq17_residual;
   r.integers["stages_evaluated"] = s.stages_evaluated;
@@ -144,6 +146,8 @@ RunCheckpoint read_run_checkpoint(const std::filesystem::path& path) {
   s.extension_counts.shepard = need(r.integers, "shepard_fallbacks", path);
   s.extension_counts.empty = need(r.integers, "mirror_nodes_without_fluid", path);
   s.tracker_projections = static_cast<long>(need(r.integers, "tracker_projections", path));
+  s.transport_held.particle_stages = need(r.integers, "transport_held_particle_stages", path);
+  s.transport_held.most_at_a_stage = need(r.integers, "transport_held_most_at_a_stage", path);
   s.max_identity_residual = need(r.scalars, "max_relative_identity_residual", path);
   s.max_eq17_residual = need(r.scalars, "max_relative_eq17_residual", path);
   s.stages_evaluated = static_cast<long>(need(r.integers, "stages_evaluated", path));

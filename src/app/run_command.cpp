@@ -436,6 +436,9 @@ RunOutcome run_case(const io::LoadedCase& loaded, const std::filesystem::path& o
   summary.entry_samples = record.entry_samples;
   summary.entry_episodes = record.entry_episodes;
   summary.tracker_projections = sim.tracker_projections();
+  summary.wall_transport = wall_transport_name(c.scheme.wall_transport);
+  summary.transport_held_particle_stages = sim.transport_held().particle_stages;
+  summary.transport_held_most_at_a_stage = sim.transport_held().most_at_a_stage;
   summary.last_checkpoint = last_checkpoint.string();
   io::write_summary(out / "summary.json", summary);
   if (status == 0) {

@@ -159,10 +159,11 @@ tg=("$cases/taylor_green.toml" --set resolution.dx=0.025 --set time.end=0.2
 ranks 3 run "${tg[@]}" --out "$work/tg_3" >"$work/tg_3.log" 2>&1 || fail "3 ranks: $(tail -n 5 "$work/tg_3.log")"
 same_files "$work/tg_1" "$work/tg_3" '^$' 5
 
-# The ellipse on 2 ranks.
+# The ellipse on 2 ranks, with the walls' transport of the defaults (its counts summed
+# over the ranks).
 ellipse=("$cases/ellipse.toml" --set resolution.D_over_dx=8 --set time.end=0.5
   --set time.vtu_every=0.25 --set time.png_every=0 --set time.checkpoint_every=0
-  --set render.enabled=false --threads 1)
+  --set render.enabled=false --set scheme.wall_transport=no_penetration --threads 1)
 "$app" run "${ellipse[@]}" --out "$work/ell_1" 2>"$work/ell_1.log" || fail "one process: $(tail -n 3 "$work/ell_1.log")"
 ranks 2 run "${ellipse[@]}" --out "$work/ell_2" >"$work/ell_2.log" 2>&1 || fail "2 ranks: $(tail -n 5 "$work/ell_2.log")"
 same_files "$work/ell_1" "$work/ell_2" '^$' 10

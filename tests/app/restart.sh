@@ -12,8 +12,10 @@ source "$(dirname "$0")/run_files.sh"
 shopt -s nullglob
 pid= # a run in the background, stopped if the test fails before it ends
 trap 'test -z "$pid" || kill "$pid" 2>/dev/null || true' EXIT
+# With the walls' transport of the defaults, so that its counts cross the restart too.
 settings=(--set resolution.D_over_dx=8 --set time.end=3.0 --set time.vtu_every=0.5
-  --set time.png_every=1.0 --set time.checkpoint_every=1.0 --set 'render.size=[400,100]')
+  --set time.png_every=1.0 --set time.checkpoint_every=1.0 --set 'render.size=[400,100]'
+  --set scheme.wall_transport=no_penetration)
 run() {
   "$app" run "$case" "${settings[@]}" "$@"
 }

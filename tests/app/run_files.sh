@@ -21,7 +21,8 @@ summary_figures() {
                 "particles_inside_bodies.entry_samples " \
                 "particles_inside_bodies.entry_episodes velocity_noise.rms_over_U " \
                 "velocity_noise.particles trackers.count " \
-                "trackers.projections threads version", keys, " ")
+                "trackers.projections wall_transport.law wall_transport.held_particle_stages " \
+                "wall_transport.held_most_at_a_stage threads version", keys, " ")
       for (k = 1; k <= n; k++) wanted[keys[k]] = 1
     }
     /^  "[^"]*": \{$/ { split($0, q, "\""); parent = q[2] "."; next }
