@@ -11,7 +11,7 @@ using namespace dsph;
 using namespace dsph::ghost_test;
 
 TEST_CASE("Within dx/2 of a surface a particle is not carried into it, in proportion to its "
-          "depth in that layer; moving away, or above it, it is carried by u") {
+          "depth in that layer: moving away, or above it, it is carried by u") {
   // A plate through (1, 0.3) at 17 degrees, sliding at u_B = (0.25, -0.1); fluid above
   // it from 0.6 dx on, and test particles over its middle at heights z (in dx) moving
   // into it, or away, at 0.7 m/s relative to it, with 0.3 m/s along it.
