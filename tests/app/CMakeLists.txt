@@ -143,7 +143,7 @@ add_test(NAME "app: the defaults hold the cylinder's fluid at D/dx = 8 and 10 to
                  ${here}/solids_hold.sh ${app} ${cases}/cylinder.toml ${work}/cylinder_holds)
 # Thin ends, whose radius of curvature is about a particle spacing or less: the paper's
 # ellipse at D/dx = 16 (ends of radius 1.3 dx) to tU/D = 25 and the NACA 0012's nose
-# (0.44 dx at chord/dx = 40) to tU/c = 3. Measured: deepest 0.21 dx and 0.03 dx, no
+# (0.44 dx at chord/dx = 40) to tU/c = 3. Measured: deepest 0.21 dx and 0.016 dx, no
 # entry; with scheme.wall_transport = fluid 0.67 dx (18 entries) and 0.77 dx (17 by tU/c = 6).
 add_test(NAME "app: the defaults hold the fluid at thin ends: the ellipse at D/dx = 16 to tU/D = 25, the NACA 0012 at chord/dx = 40"
          COMMAND sh -c "bash \"$0\" \"$1\" \"$2\" \"$3\"16 --set resolution.D_over_dx=16 --set trackers.spacing=0.2 --threads 2 &&
