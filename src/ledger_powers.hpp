@@ -46,7 +46,7 @@ struct StagePowers {
   double dEC_dt = 0.0;
   double P_V = 0.0;
   double P_delta = 0.0;
-  double P_shift = 0.0; // what shifting puts into E_M + E_C (ledger.hpp); 0 without it
+  double P_shift = 0.0; // what shifting and the walls' transport put into E_M + E_C (ledger.hpp)
   // Fluid particles whose transport the walls corrected (wall_transport.hpp): a count.
   std::int64_t transport_held = 0;
   BoundaryPowers boundary;           // all solids together
