@@ -41,7 +41,8 @@ if(NOT DELTASPH_SANITIZE AND NOT DELTASPH_CORE_ONLY)
                                 test_cylinder_case.cpp test_thread_determinism.cpp
                                 test_ledger_boundaries.cpp test_paper_cases.cpp
                                 test_initial_scene.cpp test_background_pressure.cpp
-                                test_open_channel.cpp test_wall_shear.cpp)
+                                test_open_channel.cpp test_wall_shear.cpp
+                                test_wall_transport_bodies.cpp)
   target_link_libraries(boundary_tests PRIVATE deltasph_io deltasph_geometry deltasph_core
                                                Catch2::Catch2)
   target_compile_definitions(boundary_tests PRIVATE DELTASPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -124,3 +124,24 @@ TEST_CASE("Bodies within 2h of each other are refused, at the start and along th
   CHECK_THAT(near, Catch::Contains("their motions carry them within the kernel support 2h = 0.2 m "
                                    "of each other at t = 1.01 s"));
 }
+
+TEST_CASE("A body spinning in place is refused when its turning outline reaches a wall") {
+  // A plate 2 x 0.2 m about its centre (2, 0.9), turning at 0.5 rad/s under the fixed law:
+  // its lowest corner is at y = 0.9 - sin(theta) - 0.1 cos(theta), which reaches the floor
+  // at theta = asin(0.9 / sqrt(1.01)) - atan(0.1) = 1.00996 rad, t = 2.0199 s. Unturned it
+  // stays 0.8 m above the floor.
+  Solid plate;
+  plate.name = "plate";
+  plate.reference_point = Vec(2.0, 0.9);
+  plate.outline = {Vec(-1.0, -0.1), Vec(1.0, -0.1), Vec(1.0, 0.1), Vec(-1.0, 0.1)};
+  plate.motion.law = MotionLawKind::fixed;
+  plate.motion.omega = 0.5;
+  const Domain tank{{0.0, 0.0}, {5.0, 2.0}, {false, false}};
+  CHECK(refusal({plate}, tank, 0.01, 201).empty()); // to t = 2.01: clear
+  const std::string m = refusal({plate}, tank, 0.01, 400);
+  INFO(m);
+  CHECK_THAT(m, Catch::Contains("body 'plate'") && Catch::Contains("wall y = 0"));
+  const double t = std::stod(m.substr(m.find("at t = ") + 7));
+  CHECK(t >= 2.0199);
+  CHECK(t <= 2.0299 + 1e-9);
+}

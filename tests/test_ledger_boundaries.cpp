@@ -61,6 +61,7 @@ namespace {
 // relative residuals, and the largest |P_shift| against the largest term of a stage.
 struct TransportPowers {
   double identity = 0.0, eq17 = 0.0, largest_shift = 0.0, largest_scale = 0.0, W_shift = 0.0;
+  double balance = 0.0; // |eq. (21)'s residual| at the end, W_shift in it
 };
 
 TransportPowers transport_powers(Shifting shifting, WallTransport walls) {
@@ -78,6 +79,7 @@ TransportPowers transport_powers(Shifting shifting, WallTransport walls) {
   t.identity = sim.max_relative_identity_residual();
   t.eq17 = sim.max_relative_eq17_residual();
   t.W_shift = sim.sampled_row().W_shift;
+  t.balance = std::abs(sim.sampled_row().balance_residual);
   // Without P_shift in the identity its residual would be this large.
   WARN("largest |P_shift| " << t.largest_shift << " against a largest term " << t.largest_scale);
   return t;
@@ -92,6 +94,11 @@ TEST_CASE("With delta_plus shifting the identity holds to 1e-10 at every stage, 
   CHECK(t.eq17 < 1e-10);
   CHECK(t.largest_shift > 1e-6 * t.largest_scale);
   CHECK(t.W_shift != 0.0);
+  // The integrated balance eq. (21) closes with W_shift in it, to the time stepping's
+  // error (measured: 4.0e-6 against W_shift = -3.4e-4 after 12 steps); with W_shift's sign
+  // flipped the residual would be 2 |W_shift|.
+  WARN("balance residual " << t.balance << " against W_shift " << t.W_shift);
+  CHECK(t.balance < 0.1 * std::abs(t.W_shift));
 }
 
 TEST_CASE("With the walls' no-penetration transport the identity holds to 1e-10 at every "

@@ -74,16 +74,23 @@ int convergence_command(const Options& options) {
   if (options.threads > 0)
     set_thread_count(options.threads);
   const std::filesystem::path out = options.out_dir ? *options.out_dir : "out/convergence";
+  // Every resolution's case read before anything is written: a bad key or value stops the
+  // study with nothing on disk.
+  std::vector<io::LoadedCase> cases;
+  for (const double resolution : options.resolutions) {
+    std::vector<std::string> overrides = options.overrides;
+    overrides.push_back("resolution.D_over_dx=" + std::to_string(resolution));
+    cases.push_back(io::load_case(*options.case_path, overrides));
+    resolve_flow_defaults(cases.back());
+  }
   std::filesystem::create_directories(out);
   std::vector<ExtraTerms> measured;
   std::vector<ForceMeans> forces;
   std::vector<ResolvedRun> runs;
   Case plotted;
-  for (const double resolution : options.resolutions) {
-    std::vector<std::string> overrides = options.overrides;
-    overrides.push_back("resolution.D_over_dx=" + std::to_string(resolution));
-    io::LoadedCase loaded = io::load_case(*options.case_path, overrides);
-    resolve_flow_defaults(loaded);
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    const double resolution = options.resolutions[k];
+    const io::LoadedCase& loaded = cases[k];
     char name[32];
     std::snprintf(name, sizeof name, "D_over_dx_%g", resolution);
     std::optional<LedgerHistory> ledger;

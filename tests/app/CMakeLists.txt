@@ -117,6 +117,26 @@ expect_status("analyse of a folder that is not a run exits 1" 1 "nope: not a run
               ${app} analyse ${work}/nope)
 expect_status("analyse with a reversed window exits 1" 1 "--window needs T0,T1 with 0 <= T0 < T1, got '3,1'"
               ${app} analyse ${work}/analyse --window 3,1)
+# Every sub-command's refusals: exit 1 with the reason, before anything runs.
+expect_status("no command exits 1" 1 "no command given .try deltasph --help." ${app})
+expect_status("an unknown command exits 1 naming it" 1 "unknown command 'simulate'" ${app} simulate ${tg})
+expect_status("check without a case file exits 1" 1 "check needs a CASE.toml" ${app} check)
+expect_status("check with an option of another command exits 1" 1 "--window goes with the analyse command"
+              ${app} check ${tg} --window 1,2)
+expect_status("run with a restart that is not there exits 1 naming it" 1 "nope.h5"
+              ${app} run --restart ${work}/nope.h5)
+expect_status("--threads 0 exits 1" 1 "--threads needs a positive integer, got '0'" ${app} check ${tg} --threads 0)
+expect_status("analyse without a folder exits 1" 1 "analyse needs a RUN_DIR" ${app} analyse)
+expect_status("convergence without resolutions exits 1" 1 "convergence needs --resolutions with at least two D/dx"
+              ${app} convergence ${cases}/cylinder.toml)
+expect_status("convergence with resolutions that do not increase exits 1" 1
+              "--resolutions must increase, coarsest first" ${app} convergence ${cases}/cylinder.toml --resolutions 20,10)
+expect_status("convergence with a negative resolution exits 1" 1 "--resolutions needs positive numbers"
+              ${app} convergence ${cases}/cylinder.toml --resolutions -10,20)
+add_test(NAME "app: convergence with an unknown key exits 1 naming it, with nothing written"
+         COMMAND sh -c "rm -rf \"$2\"; sh \"$3\" 1 'fluid.nuu: unknown key' -- \"$0\" convergence \"$1\" --resolutions 8,10 --set fluid.nuu=1 --out \"$2\" && test ! -e \"$2\""
+                 ${app} ${cases}/cylinder.toml ${work}/conv_bad ${here}/expect_status.sh)
+expect_status("--reuse with run exits 1" 1 "--reuse goes with the convergence command" ${app} run ${tg} --reuse)
 
 # Entry into a body is warned about once per episode, with where and when, and the
 # episodes are counted in summary.json: the coarse cylinder (D/dx = 8, the default p_b of
@@ -216,6 +236,12 @@ add_test(NAME "app: run draws vorticity pictures of render.size without a displa
 # included); damaged and foreign checkpoints exit 1. The script's exit status decides.
 add_test(NAME "app: restarts reproduce the uninterrupted run bit for bit, SIGTERM included"
          COMMAND bash ${here}/restart.sh ${app} ${cases}/cylinder.toml ${work}/restart)
+# The default scheme under gravity with stored values: a square's mean forces, its lift
+# Archimedes' buoyancy, the balance closed.
+add_test(NAME "app: stored values of the default scheme under gravity (a square), its mean lift the buoyancy"
+         COMMAND bash ${here}/stored_values.sh ${app} ${here}/data/square_gravity.toml ${work}/stored_values)
+add_test(NAME "app: restarts of the default scheme under gravity (a square) reproduce the uninterrupted run"
+         COMMAND bash ${here}/restart.sh ${app} ${here}/data/square_gravity.toml ${work}/restart_gravity)
 
 # Ctrl-C: SIGINT after the first checkpoint exits 130 with a checkpoint of the step it
 # stopped at, and the restart from it ends with the uninterrupted run's ledger.csv.

@@ -5,10 +5,19 @@
 # - a square held still in fluid at rest at p_b = 2 Pa (no gravity): every node of
 #   surface/*.csv reads Cp = 0 and Cf = 0 and forces.csv's coefficients are 0 (to 1e-9):
 #   Cp is of p - p_b;
+# - a square of side 1 m held still under gravity g = 1 from a hydrostatic start: its
+#   surface file at t = 0 integrates (surface_force.awk) to Archimedes' buoyancy, Cl_p =
+#   rho g A / (q L) = 2 and Cd_p = 0 (to 1e-9: the hydrostatic pressure is linear, which
+#   the surface reading takes exactly); forces.csv's mean lift over the analysis window
+#   within 3 % of 2 (eq. (12)'s sums, the tank's sound ringing about it; measured +0.7 %),
+#   its drag within 0.02 of 0; summary.json's means and extremes those of forces.csv's rows
+#   in its window, by arithmetic;
 # - analyse over a window holding fewer than four force samples exits 1 saying so.
 # Usage: known_answers.sh DELTASPH CASES_DIR WORK_DIR
 # shellcheck source=common.sh
 source "$(dirname "$0")/common.sh" "$@"
+# shellcheck source=json_value.sh
+source "$(dirname "$0")/json_value.sh"
 cases=$case
 data="$(dirname "$0")/data"
 # column FILE NAME: the index of column NAME in the header of the CSV FILE.
@@ -46,9 +55,39 @@ for q in Cd_p Cd_v Cl_p Cl_v; do
   near "$work/rest/forces.csv" "square:$q" 0
 done
 
+"$app" run "$data/square_gravity.toml" --threads 1 --set body[0].motion.law=fixed --set time.vtu_every=1 \
+  --set render.enabled=false --out "$work/buoyant" >/dev/null 2>"$work/buoyant.log" ||
+  fail "square under gravity: $(tail -n 3 "$work/buoyant.log")"
+read -r Cd_p Cl_p _ _ area < <(awk -F, -v L=1 -f "$(dirname "$0")/surface_force.awk" "$work/buoyant/surface/square_000000.csv")
+echo "square at rest under gravity, t = 0: the surface file's Cd_p $Cd_p, Cl_p $Cl_p (area $area m^2)"
+awk -v d="$Cd_p" -v l="$Cl_p" -v a="$area" 'BEGIN { exit !(d * d < 1e-18 && (l - 2) * (l - 2) < 1e-18 && a > 0) }' ||
+  fail "the surface file at t = 0 does not integrate to Archimedes' buoyancy: Cd_p $Cd_p, Cl_p $Cl_p"
+summary=$work/buoyant/summary.json
+t0=$(awk '/^ *[0-9]/ { sub(/,$/, "", $1); print $1; exit }' < <(sed -n '/"window_s"/,/]/p' "$summary"))
+t1=$(awk '/^ *[0-9]/ { n++; if (n == 2) { print $1; exit } }' < <(sed -n '/"window_s"/,/]/p' "$summary"))
+# The window's rows of forces.csv: their mean Cd and Cl, and the extremes of Cl.
+read -r mean_Cd mean_Cl min_Cl max_Cl rows < <(awk -F, -v t0="$t0" -v t1="$t1" '
+  NR == 1 { for (k = 1; k <= NF; k++) c[$k] = k; next }
+  $1 >= t0 - 1e-12 && $1 <= t1 + 1e-12 {
+    d = $c["square:Cd_p"] + $c["square:Cd_v"]; l = $c["square:Cl_p"] + $c["square:Cl_v"]
+    sd += d; sl += l; n++
+    if (n == 1 || l < lo) lo = l
+    if (n == 1 || l > hi) hi = l }
+  END { printf "%.17g %.17g %.17g %.17g %d\n", sd / n, sl / n, lo, hi, n }' "$work/buoyant/forces.csv")
+echo "forces.csv over t in [$t0, $t1] ($rows rows): mean Cd $mean_Cd, mean Cl $mean_Cl"
+awk -v d="$mean_Cd" -v l="$mean_Cl" 'BEGIN { exit !(d < 0.02 && d > -0.02 && l > 1.94 && l < 2.06) }' ||
+  fail "the square's mean force is not Archimedes' buoyancy: Cd $mean_Cd, Cl $mean_Cl (2)"
+test "$(json_value "$summary" force_statistics.samples)" -eq "$rows" || fail "summary.json's samples are not the window's rows"
+for pair in "Cd.mean $mean_Cd" "Cl.mean $mean_Cl" "Cl.min $min_Cl" "Cl.max $max_Cl"; do
+  read -r key want <<<"$pair"
+  got=$(json_value "$summary" "force_statistics.bodies.square.$key")
+  awk -v a="$got" -v b="$want" 'BEGIN { d = a - b; if (d < 0) d = -d; s = b < 0 ? -b : b
+      exit !(d <= 1e-9 * s + 1e-12) }' || fail "summary.json's $key is $got, forces.csv's rows give $want"
+done
+
 status=0
 "$app" analyse "$work/rest" --window 0.3,0.5 >"$work/analyse.out" 2>&1 || status=$?
 test $status -eq 1 || fail "analyse over a window of too few samples exited $status"
 grep -q "no statistics: the window .* holds [0-9] force samples" "$work/analyse.out" ||
   fail "analyse did not say why: $(cat "$work/analyse.out")"
-echo "probes, surface distributions, forces and analyse's status as physics and arithmetic fix them"
+echo "probes, surface distributions, buoyancy, summary statistics and analyse's status as physics and arithmetic fix them"

@@ -7,8 +7,8 @@
 # which VTK's reader joins into one process's particles, every array's value bit for bit
 # (vtu_rows), at one process's times in particles.pvd. Cases: the paper's cylinder in its
 # walled tank (ghosts of the body and the walls, probes, trackers) at D/dx = 10 to tU/D =
-# 1, the Taylor-Green box periodic in x and y, and the ellipse (a body with curvature
-# from 2 to 0.5 of the cylinder's). A checkpoint written on 3 ranks restarts on 2 and on
+# 1, the Taylor-Green box periodic in x and y, the ellipse (a body with curvature
+# from 2 to 0.5 of the cylinder's) and a square under gravity with the default scheme. A checkpoint written on 3 ranks restarts on 2 and on
 # 1 to the same files; SIGTERM to mpirun stops every rank with one checkpoint that
 # restarts on 3 ranks to the same files, SIGTERM to one rank stops them all and mpirun
 # exits 143; a bad key exits 1 with one message; a divergence exits 2 on every rank with
@@ -23,6 +23,7 @@ shopt -s nullglob
 pid= # a run in the background, stopped if the test fails before it ends
 trap 'test -z "$pid" || kill "$pid" 2>/dev/null || true' EXIT
 cases=$case
+data="$(dirname "$0")/data"
 mpiexec=$4
 vtu_rows=$5
 export OMP_NUM_THREADS=1
@@ -131,6 +132,18 @@ ellipse=("$cases/ellipse.toml" --set resolution.D_over_dx=8 --set time.end=0.5
 "$app" run "${ellipse[@]}" --out "$work/ell_1" 2>"$work/ell_1.log" || fail "one process: $(tail -n 3 "$work/ell_1.log")"
 ranks 2 run "${ellipse[@]}" --out "$work/ell_2" >"$work/ell_2.log" 2>&1 || fail "2 ranks: $(tail -n 5 "$work/ell_2.log")"
 same_files "$work/ell_1" "$work/ell_2" '^$' 10
+
+# The default scheme (delta_plus shifting, the walls' transport, the body's velocity in
+# continuity at its corners, noslip_mirror) under gravity from a hydrostatic start: a
+# square on 2 and 3 ranks.
+square=("$data/square_gravity.toml" --set time.end=1.0 --set time.vtu_every=0.5
+  --set time.png_every=0 --set time.checkpoint_every=0 --set render.enabled=false --threads 1)
+"$app" run "${square[@]}" --out "$work/sq_1" 2>"$work/sq_1.log" || fail "one process: $(tail -n 3 "$work/sq_1.log")"
+for r in 2 3; do
+  ranks "$r" run "${square[@]}" --out "$work/sq_$r" >"$work/sq_$r.log" 2>&1 ||
+    fail "$r ranks: $(tail -n 5 "$work/sq_$r.log")"
+  same_files "$work/sq_1" "$work/sq_$r" '^$' 10
+done
 
 # The convergence study on 2 ranks: the same convergence.csv and runs.
 study=("$cases/cylinder.toml" --resolutions 8,10 --set time.end=0.3 --set render.enabled=false --threads 1)

@@ -39,7 +39,7 @@ same_outputs() { # the files of two run folders agree byte for byte
   cmp "$work/a.txt" "$work/b.txt" || fail "ledger.h5 differs between $1 and $2"
   h5dump "$1/probes.h5" | tail -n +2 >"$work/a.probes" || fail "h5dump $1/probes.h5"
   h5dump "$2/probes.h5" | tail -n +2 >"$work/b.probes" || fail "h5dump $2/probes.h5"
-  grep -q 'DATASET "above_path"' "$work/a.probes" || fail "no probe above_path in $1/probes.h5"
+  grep -q 'DATASET "' "$work/a.probes" || fail "no probe in $1/probes.h5"
   cmp "$work/a.probes" "$work/b.probes" || fail "probes.h5 differs between $1 and $2"
   summary_figures "$1/summary.json" >"$work/a.summary" || fail "$(cat "$work/a.summary")"
   summary_figures "$2/summary.json" >"$work/b.summary" || fail "$(cat "$work/b.summary")"
@@ -88,7 +88,7 @@ test $status -eq 1 || fail "a damaged checkpoint gave exit status $status, not 1
 cat "$work/bad.log"
 # A checkpoint of another case is refused, quoting what differs.
 status=0
-run --restart "$work/whole/checkpoints/$mid" --set fluid.Re=100 --out "$work/bad" 2>"$work/bad.log" || status=$?
+run --restart "$work/whole/checkpoints/$mid" --set fluid.Re=123 --out "$work/bad" 2>"$work/bad.log" || status=$?
 test $status -eq 1 || fail "a checkpoint of another case gave exit status $status, not 1"
 grep -q "another case" "$work/bad.log" || fail "no 'another case' in: $(cat "$work/bad.log")"
 cat "$work/bad.log"
