@@ -9,13 +9,17 @@
 # Cd_v 0.198). The lift is also physics: a body centred in the
 # tank, symmetric about its path, feels Archimedes' buoyancy rho g A / (q L) = 2 and no
 # other mean lift (measured 1.988). The ledger closes: the relative balance residual at
-# the end below 1e-4 (measured 5.1e-6).
+# the end below 1e-4 (measured 5.1e-6). The last surface file (t = 3 s) integrated round
+# the outline (surface_force.awk) gives a drag of the body's sign, its pressure and
+# friction parts within 2 % of the values stored (3.3646, 0.19000): 0.861 and 0.671 of
+# forces.csv's eq. (12) parts at that time (3.9067, 0.28316), the difference of the two
+# readings at this resolution with the defaults (docs/forces.md).
 # Usage: stored_values.sh DELTASPH CASE.toml WORK_DIR
 # shellcheck source=common.sh
 source "$(dirname "$0")/common.sh" "$@"
 # shellcheck source=json_value.sh
 source "$(dirname "$0")/json_value.sh"
-"$app" run "$case" --threads 1 --set render.enabled=false --set time.vtu_every=0 \
+"$app" run "$case" --threads 1 --set render.enabled=false --set time.vtu_every=1 \
   --out "$work/run" >"$work/run.out" 2>"$work/run.log" || fail "the run: $(tail -n 3 "$work/run.log")"
 summary=$work/run/summary.json
 within() { # NAME VALUE WANT RELATIVE
@@ -31,3 +35,6 @@ within "mean Cl (Archimedes: 2)" "$(json_value "$summary" $body.Cl.mean)" 2.0 0.
 residual=$(json_value "$summary" final_relative_balance_residual)
 awk -v r="$residual" 'BEGIN { exit !(r < 1e-4 && r > -1e-4) }' || fail "balance residual $residual"
 echo "relative balance residual $residual"
+read -r cx_p _ cx_v _ _ < <(awk -F, -v L=1 -f "$(dirname "$0")/surface_force.awk" "$work/run/surface/square_000003.csv")
+within "the surface file's pressure drag at t = 3 s" "$(awk -v x="$cx_p" 'BEGIN { print -x }')" 3.3646 0.02
+within "the surface file's friction drag at t = 3 s" "$(awk -v x="$cx_v" 'BEGIN { print -x }')" 0.19000 0.02
