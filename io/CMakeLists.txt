@@ -13,6 +13,7 @@ add_library(deltasph_io
   case_file.cpp
   case_reader.cpp
   resolved_case.cpp
+  case_reference.cpp
   case_schema.cpp
   csv_table.cpp
   motion_table.cpp

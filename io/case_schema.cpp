@@ -1,4 +1,4 @@
-// The table of case-file keys (DESIGN.md, "Case files"). Keys with no default are
+// The table of case-file keys (docs/case-file.md is generated from it). Keys with no default are
 // either required or one of a pair of alternatives (nu or Re, c0 or mach, dx or
 // D_over_dx), checked by the loader.
 #include "case_schema.hpp"

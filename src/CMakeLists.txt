@@ -24,6 +24,7 @@ add_library(deltasph_core
   probe_readings.cpp
   probes.cpp
   runge_kutta.cpp
+  scheme.cpp
   simulation.cpp
   simulation_readings.cpp
   solid.cpp

@@ -25,7 +25,7 @@ namespace dsph {
 //               (t_stop - t_brake_start), while t_brake_start <= t < t_stop, then f = 0 (at
 //               rest). Needs 0 < t_ramp <= t_brake_start < t_stop.
 //   erf:        f = [erf((t - t0) / sigma) + erf(t0 / sigma)] / 2 (the SPHERIC benchmark start
-//               of reference/validation.md); f(0) = 0 exactly, f -> [1 + erf(t0 / sigma)] / 2
+//               of docs/references.md); f(0) = 0 exactly, f -> [1 + erf(t0 / sigma)] / 2
 //               for large t, which with the io defaults sigma = 0.2 D / U and
 //               t0 = sigma sqrt(ln 1000) is 0.99990, and the starting acceleration is
 //               1/1000 of the peak one. Needs sigma > 0.
@@ -91,7 +91,7 @@ std::string motion_law_name(MotionLawKind law);
 // Throws std::invalid_argument listing the known names for an unknown one.
 MotionLawKind motion_law_from_name(const std::string& name);
 
-// The erf law's defaults of reference/validation.md: sigma = 0.2 D / U [s] for a body of
+// The erf law's defaults of docs/references.md: sigma = 0.2 D / U [s] for a body of
 // reference length D [m] at speed U [m/s], and t0 = sigma sqrt(ln 1000) [s], for which the
 // starting acceleration is 1/1000 of the peak.
 double erf_default_sigma(double D, double U);

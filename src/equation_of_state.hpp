@@ -14,7 +14,7 @@ struct LinearEquationOfState {
   double pressure(double rho) const { return c0 * c0 * (rho - rho0) + p_background; }
   double density(double p) const { return rho0 + (p - p_background) / (c0 * c0); }
 
-  // Elastic (compressible) energy per unit mass, zero at rho0 (DESIGN.md):
+  // Elastic (compressible) energy per unit mass, zero at rho0 (the ledger's E_C, ledger.hpp):
   // e = c0^2 [ln(rho/rho0) + rho0/rho - 1] + p_b (1/rho0 - 1/rho).
   double elastic_energy(double rho) const {
     return c0 * c0 * (std::log(rho / rho0) + rho0 / rho - 1.0) +

@@ -29,7 +29,7 @@ FluidParticles initial_particles(const Case& c, const std::vector<Vec>& position
 // axis (deterministic for a seed), for tests and benchmarks off the lattice.
 void perturb_positions(FluidParticles& p, double amplitude, double dx, unsigned seed);
 
-// Taylor-Green vortex on the periodic unit square (reference/validation.md), at t.
+// Taylor-Green vortex on the periodic unit square (docs/references.md), at t.
 Vec taylor_green_velocity(const Vec& x, double U, double L, double nu, double t);
 double taylor_green_pressure(const Vec& x, double rho0, double U, double L, double nu, double t);
 

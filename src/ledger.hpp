@@ -92,7 +92,7 @@ struct LedgerRow {
   double balance_residual = 0.0;
 };
 
-// Column names, in the order of DESIGN.md (then each solid's boundary powers as
+// Column names, in the order the README lists (then each solid's boundary powers as
 // "<solid>:Ps_V" and so on, then each open side's "<side>:E_carried"), and the values of
 // a row in that order.
 std::vector<std::string> ledger_columns(const std::vector<std::string>& solids,

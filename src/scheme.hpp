@@ -1,4 +1,6 @@
-// The parameters of the delta-SPH right-hand side (eq. 1-2), gathered from a case.
+// The parameters of the delta-SPH right-hand side (eq. 1-2), gathered from a case: built
+// from a Case only, so that the schema's defaults (io/case_schema.cpp), which fill the
+// Case, are the only ones.
 #pragma once
 
 #include "dimension.hpp"
@@ -10,24 +12,28 @@
 
 namespace dsph {
 
+struct Case;
+
 struct SchemeParameters {
-  WendlandC2 kernel{1.0};
+  explicit SchemeParameters(const Case& c);
+
+  WendlandC2 kernel;
   LinearEquationOfState eos;
-  double mu = 0.0;    // dynamic viscosity rho0 * nu
-  double delta = 0.1; // delta-term coefficient
-  Vec gravity = Vec::Zero();
+  double mu;    // dynamic viscosity rho0 * nu
+  double delta; // delta-term coefficient
+  Vec gravity;
   // psi_ji of eq. (2) with the renormalised density gradients (true), or the plain
   // psi_ji = rho_j - rho_i (false), for which P_delta <= 0 holds exactly.
-  bool delta_renormalised = true;
+  bool delta_renormalised;
   // Particle shifting (shifting.hpp): none is the paper's scheme.
-  Shifting shifting = Shifting::none;
+  Shifting shifting;
   ShiftingLaw shift;
   // u_g^C at the ghosts at two faces (viscous_extension.hpp): mirror is the paper's.
-  CornerContinuity corner_continuity = CornerContinuity::mirror;
+  CornerContinuity corner_continuity;
   // The transport velocity within dx/2 of a surface (wall_transport.hpp): fluid is the
   // paper's; wall_layer = dx/2.
-  WallTransport wall_transport = WallTransport::fluid;
-  double wall_layer = 0.0;
+  WallTransport wall_transport;
+  double wall_layer;
 
   // K = 2 (n + 2) of eq. (2).
   static constexpr double viscous_K = 2.0 * (dim + 2);

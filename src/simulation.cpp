@@ -16,20 +16,7 @@
 namespace dsph {
 
 SchemeParameters make_scheme(const Case& c) {
-  SchemeParameters s;
-  s.kernel = WendlandC2(c.h());
-  s.eos = LinearEquationOfState{c.fluid.c0, c.fluid.rho0, c.fluid.p_background};
-  s.mu = c.fluid.rho0 * c.fluid.nu;
-  s.delta = c.scheme.delta;
-  s.gravity = c.fluid.gravity;
-  s.delta_renormalised = c.scheme.delta_renormalised;
-  s.shifting = c.scheme.shifting;
-  s.corner_continuity = c.scheme.corner_continuity;
-  s.wall_transport = c.scheme.wall_transport;
-  s.wall_layer = 0.5 * c.resolution.dx;
-  if (s.shifting != Shifting::none)
-    s.shift = ShiftingLaw(s.kernel, c.resolution.dx, c.reference.U);
-  return s;
+  return SchemeParameters(c);
 }
 
 double grid_pad(const Case& c) {

@@ -1,4 +1,4 @@
-// The Taylor-Green vortex's set-up (reference/validation.md): the periodic unit square at
+// The Taylor-Green vortex's set-up (docs/references.md): the periodic unit square at
 // Re = 100 (U = L = 1, nu = 0.01), c0 = 10 U, to t = 1, at dx = 1/n.
 #pragma once
 

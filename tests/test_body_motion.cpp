@@ -72,7 +72,7 @@ MotionLaw ramp_brake_law() {
   return law;
 }
 
-// The benchmark law of reference/validation.md for D = 1 m, U = 1 m/s.
+// The benchmark law of docs/references.md for D = 1 m, U = 1 m/s.
 MotionLaw erf_law() {
   MotionLaw law;
   law.law = MotionLawKind::erf;

@@ -34,7 +34,7 @@ constexpr double poiseuille_u_max =
 } // namespace
 
 TEST_CASE("Hydrostatic tank: p = rho g (H - y) within 2 % and no spurious flow") {
-  Case c; // reference/validation.md: g = 1, H = 1, c0 = 10 sqrt(g H)
+  Case c; // docs/references.md: g = 1, H = 1, c0 = 10 sqrt(g H)
   c.domain = Domain{{0.0, 0.0}, {2.0, 1.0}, {false, false}};
   c.resolution.dx = 1.0 / 40;
   c.fluid.c0 = 10.0;
@@ -74,7 +74,7 @@ const char* viscous_extension_name(ViscousExtension e) {
   return "?";
 }
 
-// Morris et al. 1997 (reference/validation.md): Re = 0.0125 between plates L apart,
+// Morris et al. 1997 (docs/references.md): Re = 0.0125 between plates L apart,
 // driven by F along x, periodic along x over 24 dx.
 Case poiseuille_case(double h_over_dx, ViscousExtension extension) {
   Case c;

@@ -1,4 +1,4 @@
-// Taylor-Green vortex at Re = 100 (reference/validation.md): the kinetic energy
+// Taylor-Green vortex at Re = 100 (docs/references.md): the kinetic energy
 // decays as exp(-16 pi^2 nu t), E/E0 = 0.206 at t = 1.
 //
 // Measured (see the foundation issue's note and issue 15's): with the paper's scheme

@@ -16,6 +16,7 @@ Usage:
   deltasph convergence CASE.toml --resolutions 20,40,80 [--out DIR] [--set ...]
                        [--reuse]
   deltasph analyse RUN_DIR [--window T0,T1]
+  deltasph keys
   deltasph --help | --version
 
 Commands:
@@ -56,6 +57,8 @@ Commands:
           --window T0,T1 (in seconds),
           write RUN_DIR/analysis.json and redraw RUN_DIR/png/forces.png,
           without running anything.
+  keys    print the reference of every case-file key (its type, default, unit
+          and meaning) in Markdown, as docs/case-file.md holds it.
 
 Options:
   --out DIR          output folder
@@ -167,9 +170,9 @@ Options parse_command_line(int argc, char** argv) {
     } else if (!a.empty() && a[0] == '-') {
       throw std::invalid_argument("unknown option " + a + " (try deltasph --help)");
     } else if (o.command.empty()) {
-      if (a != "run" && a != "check" && a != "convergence" && a != "analyse")
+      if (a != "run" && a != "check" && a != "convergence" && a != "analyse" && a != "keys")
         throw std::invalid_argument("unknown command '" + a +
-                                    "' (known: run, check, convergence, analyse)");
+                                    "' (known: run, check, convergence, analyse, keys)");
       o.command = a;
     } else if (!o.case_path) {
       o.case_path = a;
@@ -183,6 +186,8 @@ Options parse_command_line(int argc, char** argv) {
     throw std::invalid_argument(o.command + " needs a CASE.toml");
   if (o.command == "analyse" && !o.case_path)
     throw std::invalid_argument("analyse needs a RUN_DIR");
+  if (o.command == "keys" && o.case_path)
+    throw std::invalid_argument("keys takes no argument, got '" + *o.case_path + "'");
   if (o.window && o.command != "analyse")
     throw std::invalid_argument("--window goes with the analyse command");
   if (o.restart && o.command != "run")

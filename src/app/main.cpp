@@ -2,6 +2,7 @@
 // errors to exit statuses (1 bad input, 2 divergence). Under mpirun, `run` and
 // `convergence` are cut among the ranks and the first rank prints; the other commands
 // run on the first rank alone.
+#include "case_reference.hpp"
 #include "cli.hpp"
 #include "commands.hpp"
 #include "input_error.hpp"
@@ -33,6 +34,10 @@ int main(int argc, char** argv) {
     }
     if (options.command == "version") {
       std::printf("deltasph %s\n", dsph::version);
+      return 0;
+    }
+    if (options.command == "keys") {
+      std::fputs(dsph::io::case_file_reference().c_str(), stdout);
       return 0;
     }
     if (options.command == "check")

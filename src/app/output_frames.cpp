@@ -1,4 +1,5 @@
-// Fluid particles then ghosts, with the fields of DESIGN.md; body nodes moved rigidly.
+// Fluid particles then ghosts, with the fields the README lists (particles.pvd); body
+// nodes moved rigidly.
 #include "output_frames.hpp"
 
 namespace dsph::app {

@@ -83,7 +83,7 @@ std::size_t fluid_now(const RunSimulation& run) {
 }
 
 // forces.csv: per body, the force of the fluid on it (minus eq. 12) and its
-// coefficients against the direction of its motion (DESIGN.md).
+// coefficients against the direction of its motion (the README, "Outputs").
 std::vector<std::string> force_columns(const Simulation& sim) {
   std::vector<std::string> c = {"t"};
   for (const Solid& s : sim.solids())

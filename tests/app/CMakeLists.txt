@@ -14,6 +14,11 @@ endfunction()
 
 expect_status("--help prints the usage" 0 "Usage:.*deltasph run" ${app} --help)
 expect_status("--version" 0 "deltasph ${PROJECT_VERSION}" ${app} --version)
+# docs/case-file.md is what `deltasph keys` prints from the schema: regenerate it with
+# `deltasph keys > docs/case-file.md` when a key changes.
+add_test(NAME "app: docs/case-file.md is the schema's reference as deltasph keys prints it"
+         COMMAND sh -c "\"$0\" keys | cmp - \"$1\"" ${app} ${PROJECT_SOURCE_DIR}/docs/case-file.md)
+expect_status("keys with an argument exits 1" 1 "keys takes no argument" ${app} keys ${tg})
 expect_status("unknown key exits 1 naming it" 1 "--set fluid.nuu: unknown key" ${app} check ${tg} --set fluid.nuu=1)
 expect_status("missing case file exits 1" 1 "nope.toml: cannot open" ${app} check ${work}/nope.toml)
 expect_status("negative dx exits 1" 1 "resolution.dx: must be positive" ${app} run ${tg} --set resolution.dx=-0.1 --out ${work}/neg)

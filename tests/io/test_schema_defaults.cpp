@@ -39,8 +39,9 @@ std::string boolean(bool b) {
 }
 
 std::string initial_flow_name(InitialFlow f) {
-  return f == InitialFlow::rest ? "rest" : f == InitialFlow::taylor_green ? "taylor_green"
-                                                                          : "hydrostatic";
+  return f == InitialFlow::rest           ? "rest"
+         : f == InitialFlow::taylor_green ? "taylor_green"
+                                          : "hydrostatic";
 }
 
 // The struct defaults as TOML literals, by key.
