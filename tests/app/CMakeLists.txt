@@ -87,10 +87,16 @@ expect_status("a body 2h from a wall at the resolution named is accepted" 0 "val
 add_test(NAME "app: convergence runs each resolution and writes the observed orders"
          COMMAND bash ${here}/convergence.sh ${app} ${cases}/cylinder.toml ${work}/convergence)
 
-# Outputs against answers physics fixes: a uniform stream's probes, a body's Cp and Cf in
-# fluid at rest, analyse's exit status on a window without samples.
-add_test(NAME "app: known answers: probes read a uniform stream, Cp = Cf = 0 at rest, analyse refuses an empty window"
-         COMMAND bash ${here}/known_answers.sh ${app} ${cases} ${work}/known_answers)
+# Outputs against answers physics and arithmetic fix: a uniform stream's probes (CSV and
+# HDF5) and ledger, a body's Cp and Cf in fluid at rest, a body's buoyancy in its surface
+# file, body/*.vtu, forces.csv, summary.json and analysis.json, analyse's exit status on a
+# window without samples (body/*.vtu read with VTK where the tests have it).
+set(vtu_reader "")
+if(TARGET vtu_rows)
+  set(vtu_reader $<TARGET_FILE:vtu_rows>)
+endif()
+add_test(NAME "app: known answers: a uniform stream, a body at rest, Archimedes' buoyancy, statistics by arithmetic"
+         COMMAND bash ${here}/known_answers.sh ${app} ${cases} ${work}/known_answers ${vtu_reader})
 
 # --reuse reads a finished run of the same resolved case back instead of running it again:
 # the second study reuses both folders and writes the same convergence.csv byte for byte;

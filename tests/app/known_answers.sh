@@ -11,12 +11,14 @@
 # - a square of side 1 m held still under gravity g = 1 from a hydrostatic start: its
 #   surface file at t = 0 integrates (surface_force.awk) to Archimedes' buoyancy, Cl_p =
 #   rho g A / (q L) = 2 and Cd_p = 0 (to 1e-9: the hydrostatic pressure is linear, which
-#   the surface reading takes exactly); forces.csv's mean lift over the analysis window
+#   the surface reading takes exactly), and its body/*.vtu at t = 0 reads Cp = 2 (3 - y)
+#   (the hydrostatic pressure over q, H = 3 m) and Cf = 0 at every node (to 1e-9, read
+#   with VTK by VTU_ROWS); forces.csv's mean lift over the analysis window
 #   within 3 % of 2 (eq. (12)'s sums, the tank's sound ringing about it; measured +0.7 %),
 #   its drag within 0.02 of 0; summary.json's means and extremes those of forces.csv's rows
 #   in its window, by arithmetic, and analysis.json's those of another window's;
 # - analyse over a window holding fewer than four force samples exits 1 saying so.
-# Usage: known_answers.sh DELTASPH CASES_DIR WORK_DIR
+# Usage: known_answers.sh DELTASPH CASES_DIR WORK_DIR [VTU_ROWS]
 # shellcheck source=common.sh
 source "$(dirname "$0")/common.sh" "$@"
 # shellcheck source=json_value.sh
@@ -76,6 +78,17 @@ read -r cx_p cy_p _ _ area < <(awk -F, -v L=1 -f "$(dirname "$0")/surface_force.
 echo "square at rest under gravity, t = 0: the surface file's Fx_p/(qL) $cx_p, Fy_p/(qL) $cy_p (area $area m^2)"
 awk -v x="$cx_p" -v y="$cy_p" -v a="$area" 'BEGIN { exit !(x * x < 1e-18 && (y - 2) * (y - 2) < 1e-18 && a > 0) }' ||
   fail "the surface file at t = 0 does not integrate to Archimedes' buoyancy: $cx_p, $cy_p"
+if [ -n "${4:-}" ]; then
+  nodes=0
+  while read -r _ y _ _ _ _ _ _ cp cf; do
+    read -r y cp cf < <(printf '%.17g %.17g %.17g\n' "$y" "$cp" "$cf")
+    awk -v y="$y" -v cp="$cp" -v cf="$cf" 'BEGIN { d = cp - 2 * (3 - y); exit !(d * d < 1e-18 && cf * cf < 1e-18) }' ||
+      fail "body_000000.vtu at y = $y: Cp $cp (2 (3 - y) = $(awk -v y="$y" 'BEGIN { print 2 * (3 - y) }')), Cf $cf"
+    nodes=$((nodes + 1))
+  done < <("$4" "$work/buoyant/body/body_000000.vtu" | tail -n +2)
+  test $nodes -gt 8 || fail "body_000000.vtu has $nodes nodes"
+  echo "body_000000.vtu: Cp = 2 (3 - y) and Cf = 0 at its $nodes nodes"
+fi
 summary=$work/buoyant/summary.json
 t0=$(awk '/^ *[0-9]/ { sub(/,$/, "", $1); print $1; exit }' < <(sed -n '/"window_s"/,/]/p' "$summary"))
 t1=$(awk '/^ *[0-9]/ { n++; if (n == 2) { print $1; exit } }' < <(sed -n '/"window_s"/,/]/p' "$summary"))
@@ -119,4 +132,4 @@ status=0
 test $status -eq 1 || fail "analyse over a window of too few samples exited $status"
 grep -q "no statistics: the window .* holds [0-9] force samples" "$work/analyse.out" ||
   fail "analyse did not say why: $(cat "$work/analyse.out")"
-echo "probes, surface distributions, buoyancy, summary statistics and analyse's status as physics and arithmetic fix them"
+echo "probes, ledger, surface distributions, body frames, buoyancy, statistics and analyse's status as physics and arithmetic fix them"
