@@ -32,7 +32,7 @@ if(NOT DELTASPH_CORE_ONLY)
   add_subdirectory(geometry)
   add_subdirectory(io)
   add_subdirectory(render)
-  add_subdirectory(src/app)
+  add_subdirectory(app)
   add_subdirectory(bench)
 endif()
 

@@ -49,7 +49,7 @@ case "$command" in
     install_packages; build ;;
   run)
     install_packages; build
-    ./build/src/app/deltasph run --out out/default "$@" ;;
+    ./build/app/deltasph run --out out/default "$@" ;;
   test)
     install_packages; build
     ctest --test-dir build --output-on-failure -j "$jobs"

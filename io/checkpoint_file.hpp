@@ -26,7 +26,7 @@
 
 namespace dsph::io {
 
-// A checkpoint as named values; what they mean is the caller's business (src/app).
+// A checkpoint as named values; what they mean is the caller's business (app/).
 // Names are letters, digits, '_', ':' and '.' (not "." or ".."); texts hold no NUL byte.
 struct CheckpointRecord {
   std::string case_toml;                             // the resolved case text

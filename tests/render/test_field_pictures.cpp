@@ -1,4 +1,4 @@
-// The run's field pictures (src/app/pictures.cpp): the field interpolated to the pixels,
+// The run's field pictures (app/pictures.cpp): the field interpolated to the pixels,
 // so that a disordered particle set shows no background through the fluid.
 #include "png_pixels.hpp"
 

@@ -1,4 +1,4 @@
-// The run's ledger plots (src/app/ledger_plots): one curve per term, each in its own
+// The run's ledger plots (app/ledger_plots): one curve per term, each in its own
 // colour, read back from the PNG's pixels.
 #include "png_pixels.hpp"
 
