@@ -9,7 +9,7 @@ cd "$(dirname "$0")"
 
 packages=(cmake g++ make pkg-config libeigen3-dev catch2 libtomlplusplus-dev nlohmann-json3-dev
           libcgal-dev libhdf5-dev hdf5-tools libosmesa6-dev libvtk9-dev fonts-dejavu-core
-          openmpi-bin libopenmpi-dev)
+          openmpi-bin libopenmpi-dev python3-meshio)
 
 install_packages() {
   local missing=()

@@ -82,6 +82,10 @@ const std::vector<KeySpec>& case_schema() {
       {"render.size", T::vec2, "[1600, 400]", "pixels", "picture width and height"},
       {"render.fields", T::text_list, "[\"trackers\", \"vorticity\"]", "",
        "pictures drawn: trackers (if the case has any), vorticity, pressure"},
+      {"output.vtu_compression", T::text, "\"zlib\"", "",
+       "compression of the .vtu frames: zlib (the default; ParaView, VisIt, PyVista and "
+       "meshio read it), lz4 (about 6 times faster to write, not read by meshio), lzma or "
+       "none"},
       {"analysis.window", T::vec2, nullptr, "s",
        "[t0, t1]: the window of the force statistics in summary.json (default the last half "
        "of the run)"},

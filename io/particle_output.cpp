@@ -117,7 +117,7 @@ void add_time(vtkUnstructuredGrid* grid, double time) {
   grid->GetFieldData()->AddArray(array);
 }
 
-void write_grid(vtkUnstructuredGrid* grid, const std::string& path) {
+void write_grid(vtkUnstructuredGrid* grid, const std::string& path, VtuCompression compression) {
   AtomicFile file(path);
   vtkNew<vtkXMLUnstructuredGridWriter> writer;
   vtkNew<ErrorCatcher> errors;
@@ -129,9 +129,20 @@ void write_grid(vtkUnstructuredGrid* grid, const std::string& path) {
   // Raw appended binary: no base64 pass over the data, which keeps 10⁶ particles fast.
   writer->SetDataModeToAppended();
   writer->EncodeAppendedDataOff();
-  // LZ4: a 10^6-particle frame in 0.3 s against 1.7-2.0 s with ZLib, for files 20 %
-  // larger; ParaView reads both.
-  writer->SetCompressorTypeToLZ4();
+  switch (compression) {
+  case VtuCompression::zlib:
+    writer->SetCompressorTypeToZLib();
+    break;
+  case VtuCompression::lz4:
+    writer->SetCompressorTypeToLZ4();
+    break;
+  case VtuCompression::lzma:
+    writer->SetCompressorTypeToLZMA();
+    break;
+  case VtuCompression::none:
+    writer->SetCompressorTypeToNone();
+    break;
+  }
   writer->SetHeaderTypeToUInt64();
   const int written = writer->Write();
   if (written == 0 || writer->GetErrorCode() != vtkErrorCode::NoError || !errors->message.empty()) {
@@ -216,7 +227,7 @@ const char* xml_type(vtkDataArray* array) {
 } // namespace
 
 void write_vtu(const ParticleFrame& f, const std::string& path) {
-  write_grid(particle_grid(f), path);
+  write_grid(particle_grid(f), path, f.compression);
 }
 
 void write_particle_pvtu(const std::vector<std::string>& pieces, const std::string& path) {
@@ -264,7 +275,7 @@ void write_vtu(const TrackerFrame& f, const std::string& path) {
   data->AddArray(scalar_array<vtkIntArray>("band", f.band));
   data->SetVectors(vector_array("velocity", f.ux, f.uy));
   add_time(grid, f.time);
-  write_grid(grid, path);
+  write_grid(grid, path, f.compression);
 }
 
 void write_vtu(const OutlineFrame& f, const std::string& path) {
@@ -350,7 +361,7 @@ void write_vtu(const OutlineFrame& f, const std::string& path) {
   grid->GetFieldData()->AddArray(names);
   add_time(grid, f.time);
 
-  write_grid(grid, path);
+  write_grid(grid, path, f.compression);
 }
 
 } // namespace dsph::io

@@ -2,6 +2,8 @@
 // Plain data in, files out: no VTK type appears here, only in particle_output.cpp.
 #pragma once
 
+#include "vtu_compression.hpp"
+
 #include <array>
 #include <string>
 #include <vector>
@@ -12,9 +14,9 @@ namespace dsph::io {
 // Every array holds one entry per particle (x.size() of them); a frame whose arrays
 // differ in length is refused with std::invalid_argument naming the array.
 struct ParticleFrame {
-  double time = 0;                // [s]
-  std::vector<double> x, y;       // [m]
-  std::vector<int> type;          // 0 fluid, 1 ghost
+  double time = 0;                                   // [s]
+  std::vector<double> x, y;                          // [m]
+  std::vector<int> type;                             // 0 fluid, 1 ghost
   std::vector<int> solid;         // -1 for fluid, else the index of the solid the ghost belongs to
   std::vector<double> pressure;   // [Pa]
   std::vector<double> density;    // [kg/m³]
@@ -27,15 +29,17 @@ struct ParticleFrame {
   // Ghosts only (zeros for fluid): the mirror node r* [m], the unit normal n at the
   // nearest surface point, and the rigid-body velocity u_B at the ghost [m/s].
   std::vector<double> mirror_x, mirror_y, normal_x, normal_y, uB_x, uB_y;
+  VtuCompression compression = VtuCompression::zlib; // set from the case by the command
 };
 
 // Passive Lagrangian trackers at one output time, with the band each started in
 // (alternating colours in the pictures) and the interpolated velocity.
 struct TrackerFrame {
-  double time = 0;            // [s]
-  std::vector<double> x, y;   // [m], wrapped into the tank
-  std::vector<double> ux, uy; // [m/s]
+  double time = 0;                                   // [s]
+  std::vector<double> x, y;                          // [m], wrapped into the tank
+  std::vector<double> ux, uy;                        // [m/s]
   std::vector<int> band;
+  VtuCompression compression = VtuCompression::zlib; // set from the case by the command
 };
 
 // Body outlines at one output time: body b is the closed polyline through nodes[b]
@@ -43,7 +47,7 @@ struct TrackerFrame {
 // node k. names, nodes and normals have one entry per body; normals[b] has one normal
 // per node of nodes[b].
 struct OutlineFrame {
-  double time = 0; // [s]
+  double time = 0;                                   // [s]
   std::vector<std::string> names;
   std::vector<std::vector<std::array<double, 2>>> nodes;   // [m]
   std::vector<std::vector<std::array<double, 2>>> normals; // unit vectors
@@ -52,9 +56,10 @@ struct OutlineFrame {
   // Cp = (p - p_b) / (rho0 U^2 / 2) and Cf = tau / (rho0 U^2 / 2), tau the traction along
   // the counter-clockwise tangent. NaN where no fluid is next to a node.
   std::vector<std::vector<double>> pressure, Cp, Cf;
+  VtuCompression compression = VtuCompression::zlib; // set from the case by the command
 };
 
-// Each writes one .vtu file (binary, ZLib-compressed, appended raw data, 64-bit
+// Each writes one .vtu file (binary, compressed as the frame says, appended raw data, 64-bit
 // headers) through dsph::AtomicFile, so the file at `path` is either the old one or the
 // whole new one. The folder must exist. Throws std::runtime_error naming the file if it
 // cannot be written.

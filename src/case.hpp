@@ -80,6 +80,12 @@ struct Case {
     std::vector<std::string> fields = {"trackers", "vorticity"}; // trackers, vorticity, pressure
   } render;
 
+  // output.vtu_compression: the .vtu frames' compression by name, zlib, lz4, lzma or none
+  // (io/vtu_compression.hpp; checked by the case reader).
+  struct Output {
+    std::string vtu_compression = "zlib";
+  } output;
+
   // The window of the force statistics (force_statistics.hpp) [s]; the loader's
   // default is the last half of the run, [end / 2, end].
   struct Analysis {

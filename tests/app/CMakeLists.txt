@@ -19,6 +19,9 @@ expect_status("--version" 0 "deltasph ${PROJECT_VERSION}" ${app} --version)
 add_test(NAME "app: docs/case-file.md is the schema's reference as deltasph keys prints it"
          COMMAND sh -c "\"$0\" keys | cmp - \"$1\"" ${app} ${PROJECT_SOURCE_DIR}/docs/case-file.md)
 expect_status("keys with an argument exits 1" 1 "keys takes no argument" ${app} keys ${tg})
+expect_status("an unknown .vtu compression exits 1 naming the key and the known ones" 1
+              "output.vtu_compression.*unknown compression 'gzip' .known: zlib, lz4, lzma, none."
+              ${app} check ${tg} --set output.vtu_compression=\"gzip\")
 expect_status("unknown key exits 1 naming it" 1 "--set fluid.nuu: unknown key" ${app} check ${tg} --set fluid.nuu=1)
 expect_status("missing case file exits 1" 1 "nope.toml: cannot open" ${app} check ${work}/nope.toml)
 expect_status("negative dx exits 1" 1 "resolution.dx: must be positive" ${app} run ${tg} --set resolution.dx=-0.1 --out ${work}/neg)
@@ -224,6 +227,11 @@ add_test(NAME "app: summary.json splits off the time spent writing outputs"
                         tr -d ' \\n' < \"$2/summary.json\" | grep -o '\"output_wall_time_s\":{[^}]*}' |
                         awk -F'[:,}]' '{ ok = $3 > 0 && $NF == \"\" && $(NF-1) > 0 && $(NF-1) < 1 } END { exit !ok }'"
                  ${app} ${cases}/cylinder.toml ${work}/output_times)
+
+# The frames read by meshio (pure Python, not VTK's reader) with the default compression:
+# a uniform stream's particles and a tracker frame as physics fixes them; lz4 refused.
+add_test(NAME "app: meshio reads the .vtu frames of the default compression, a uniform stream's values in them"
+         COMMAND bash ${here}/meshio_reads.sh ${app} ${here}/data ${work}/meshio)
 
 # check --out writes the initial scene: one frame of fluid and ghosts with mirror nodes.
 add_test(NAME "app: check --out writes the initial scene for ParaView"

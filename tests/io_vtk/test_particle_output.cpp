@@ -194,12 +194,31 @@ TEST_CASE("a .vtu read back with VTK's reader gives exactly the particle arrays 
   check_vector(data, "u_B", frame.uB_x, frame.uB_y);
   CHECK(time_value(grid) == frame.time);
 
-  // Binary, LZ4-compressed, appended raw: what the header of the file says.
+  // Binary, ZLib-compressed (the frame's default), appended raw: what the header says.
   const std::string head = read_text(file).substr(0, 4096);
   CHECK(head.find("type=\"UnstructuredGrid\"") != std::string::npos);
-  CHECK(head.find("compressor=\"vtkLZ4DataCompressor\"") != std::string::npos);
+  CHECK(head.find("compressor=\"vtkZLibDataCompressor\"") != std::string::npos);
   CHECK(head.find("format=\"appended\"") != std::string::npos);
   CHECK(head.find("<AppendedData encoding=\"raw\">") != std::string::npos);
+
+  // Each compression the case may name is the file's, and reads back to the same values.
+  const std::vector<std::pair<VtuCompression, std::string>> compressors = {
+      {VtuCompression::lz4, "compressor=\"vtkLZ4DataCompressor\""},
+      {VtuCompression::lzma, "compressor=\"vtkLZMADataCompressor\""},
+      {VtuCompression::none, ""}};
+  for (const auto& [compression, header] : compressors) {
+    ParticleFrame other = frame;
+    other.compression = compression;
+    write_vtu(other, file);
+    const std::string text = read_text(file).substr(0, 4096);
+    INFO(vtu_compression_names()[static_cast<std::size_t>(compression)]);
+    if (header.empty())
+      CHECK(text.find("compressor=") == std::string::npos);
+    else
+      CHECK(text.find(header) != std::string::npos);
+    const auto again = read_vtu(file);
+    check_scalar(again->GetPointData(), "pressure", frame.pressure);
+  }
 }
 
 TEST_CASE("an empty particle frame is a valid .vtu with no points", "[vtk]") {
