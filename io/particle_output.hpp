@@ -14,9 +14,9 @@ namespace dsph::io {
 // Every array holds one entry per particle (x.size() of them); a frame whose arrays
 // differ in length is refused with std::invalid_argument naming the array.
 struct ParticleFrame {
-  double time = 0;                                   // [s]
-  std::vector<double> x, y;                          // [m]
-  std::vector<int> type;                             // 0 fluid, 1 ghost
+  double time = 0;                // [s]
+  std::vector<double> x, y;       // [m]
+  std::vector<int> type;          // 0 fluid, 1 ghost
   std::vector<int> solid;         // -1 for fluid, else the index of the solid the ghost belongs to
   std::vector<double> pressure;   // [Pa]
   std::vector<double> density;    // [kg/m³]
@@ -35,9 +35,9 @@ struct ParticleFrame {
 // Passive Lagrangian trackers at one output time, with the band each started in
 // (alternating colours in the pictures) and the interpolated velocity.
 struct TrackerFrame {
-  double time = 0;                                   // [s]
-  std::vector<double> x, y;                          // [m], wrapped into the tank
-  std::vector<double> ux, uy;                        // [m/s]
+  double time = 0;            // [s]
+  std::vector<double> x, y;   // [m], wrapped into the tank
+  std::vector<double> ux, uy; // [m/s]
   std::vector<int> band;
   VtuCompression compression = VtuCompression::zlib; // set from the case by the command
 };
@@ -47,7 +47,7 @@ struct TrackerFrame {
 // node k. names, nodes and normals have one entry per body; normals[b] has one normal
 // per node of nodes[b].
 struct OutlineFrame {
-  double time = 0;                                   // [s]
+  double time = 0; // [s]
   std::vector<std::string> names;
   std::vector<std::vector<std::array<double, 2>>> nodes;   // [m]
   std::vector<std::vector<std::array<double, 2>>> normals; // unit vectors

@@ -107,7 +107,9 @@ TEST_CASE("Near a square's corner a particle is held by the face below it, not b
   // A square of side 0.6 at (1, 0.75): probes above its top face and beside its right face,
   // 0.3 dx to 1 dx from the corner (1.3, 1.05), moving into their face and towards the
   // corner. The other face's ghosts lie within 2h of them too. The face is flat and the
-  // nearest surface point on it, so the law holds to round-off (measured: 6e-16 |u|).
+  // nearest surface point on it, so the law holds to round-off (measured: 6e-16 |u|). The
+  // first ghost each probe meets here happens to be its own face's: a transport that took
+  // the first ghost instead of the nearest passes this test and fails the cylinder's.
   Case::Body b;
   b.shape.name = "square";
   b.shape.shape = "polygon";
