@@ -7,7 +7,7 @@ add_executable(deltasph main.cpp cli.cpp progress.cpp run_command.cpp check_comm
 # back.
 add_library(deltasph_ledger_plots STATIC ledger_plots.cpp surface_output.cpp pictures.cpp
                                          field_raster.cpp)
-target_include_directories(deltasph_ledger_plots PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(deltasph_ledger_plots PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(deltasph_ledger_plots PUBLIC deltasph_core deltasph_io deltasph_render)
 target_link_libraries(deltasph PRIVATE deltasph_ledger_plots deltasph_io deltasph_geometry
                                        deltasph_render deltasph_core)

@@ -1,12 +1,12 @@
 // `deltasph analyse RUN_DIR`: the force statistics and forces.png again from a run's
 // case.toml and forces.csv, without running anything.
-#include "case_file.hpp"
+#include "base/input_error.hpp"
 #include "commands.hpp"
-#include "csv_table.hpp"
 #include "force_report.hpp"
-#include "input_error.hpp"
+#include "io/case_file.hpp"
+#include "io/csv_table.hpp"
+#include "io/summary.hpp"
 #include "probe_report.hpp"
-#include "summary.hpp"
 
 #include <stdexcept>
 

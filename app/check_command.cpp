@@ -2,18 +2,18 @@
 // would hold and cost.
 #include "commands.hpp"
 #include "flow_defaults.hpp"
-#include "probes.hpp"
+#include "readings/probes.hpp"
 
-#include "body_clearance.hpp"
-#include "case_file.hpp"
+#include "bodies/body_clearance.hpp"
+#include "fluid/initial_conditions.hpp"
 #include "geometry/case_scene.hpp"
 #include "geometry/scene.hpp"
-#include "initial_conditions.hpp"
-#include "instruction_set.hpp"
+#include "io/case_file.hpp"
+#include "io/vtk_series.hpp"
+#include "neighbours/instruction_set.hpp"
 #include "output_frames.hpp"
-#include "time_step.hpp"
-#include "trackers.hpp"
-#include "vtk_series.hpp"
+#include "readings/trackers.hpp"
+#include "stepper/time_step.hpp"
 
 #include <cmath>
 #include <cstdio>

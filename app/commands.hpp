@@ -1,8 +1,8 @@
 // The sub-commands of `deltasph`, each returning the process exit status.
 #pragma once
 
-#include "case_file.hpp"
 #include "cli.hpp"
+#include "io/case_file.hpp"
 #include "ledger_history.hpp"
 #include "run_checkpoint.hpp"
 

@@ -6,11 +6,11 @@
 #include "force_convergence.hpp"
 #include "run_simulation.hpp"
 
-#include "atomic_file.hpp"
-#include "csv_table.hpp"
+#include "base/atomic_file.hpp"
+#include "io/csv_table.hpp"
+#include "io/summary.hpp"
 #include "ledger_plots.hpp"
-#include "parallel.hpp"
-#include "summary.hpp"
+#include "neighbours/parallel.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -1,9 +1,9 @@
 // One Shepard interpolation per cell centre, rows in parallel.
 #include "field_raster.hpp"
 
-#include "neighbour_grid.hpp"
-#include "parallel.hpp"
-#include "probes.hpp"
+#include "neighbours/neighbour_grid.hpp"
+#include "neighbours/parallel.hpp"
+#include "readings/probes.hpp"
 
 namespace dsph::app {
 

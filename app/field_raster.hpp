@@ -1,15 +1,15 @@
 // The fluid's fields interpolated to the pixels of a field picture (issue 19), so that a
 // disordered particle set still reads as a continuous field: at each cell centre x of
 // the raster the Shepard average over the fluid particles within the kernel support,
-//   f(x) = sum_j f_j W(x - r_j) V_j / sum_j W(x - r_j) V_j   (src/probes.hpp),
+//   f(x) = sum_j f_j W(x - r_j) V_j / sum_j W(x - r_j) V_j   (src/readings/probes.hpp),
 // NaN where no fluid particle lies within 2h (inside a body, where the body's fill covers
 // it anyway).
 #pragma once
 
-#include "case.hpp"
-#include "particle_output.hpp"
+#include "base/case.hpp"
+#include "io/particle_output.hpp"
 #include "render/particle_pictures.hpp"
-#include "simulation.hpp"
+#include "stepper/simulation.hpp"
 
 #include <array>
 

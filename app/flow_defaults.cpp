@@ -1,9 +1,9 @@
 // The background pressure of a case that names none, from its bodies and their motions.
 #include "flow_defaults.hpp"
 
-#include "background_pressure.hpp"
+#include "fluid/background_pressure.hpp"
 #include "geometry/scene.hpp"
-#include "time_step.hpp"
+#include "stepper/time_step.hpp"
 
 namespace dsph::app {
 

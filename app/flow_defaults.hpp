@@ -3,7 +3,7 @@
 // same case and the resolved case.toml holds the value used.
 #pragma once
 
-#include "case_file.hpp"
+#include "io/case_file.hpp"
 
 namespace dsph::app {
 

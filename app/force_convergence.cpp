@@ -1,8 +1,8 @@
 // The forces of a convergence study, from each resolution's forces.csv.
 #include "force_convergence.hpp"
 
-#include "csv_table.hpp"
-#include "force_statistics.hpp"
+#include "io/csv_table.hpp"
+#include "readings/force_statistics.hpp"
 #include "render/chart.hpp"
 
 #include <cmath>

@@ -4,8 +4,8 @@
 // (richardson.hpp), as columns of convergence.csv and as convergence_forces.png.
 #pragma once
 
-#include "case.hpp"
-#include "richardson.hpp"
+#include "base/case.hpp"
+#include "readings/richardson.hpp"
 
 #include <filesystem>
 #include <string>

@@ -4,9 +4,9 @@
 // the same figures.
 #pragma once
 
-#include "case.hpp"
-#include "force_statistics.hpp"
+#include "base/case.hpp"
 #include "ledger_history.hpp"
+#include "readings/force_statistics.hpp"
 
 #include <filesystem>
 #include <optional>

@@ -2,7 +2,7 @@
 // convergence study's (Fig. 6-7), drawn with render/'s charts against tU/D.
 #pragma once
 
-#include "case.hpp"
+#include "base/case.hpp"
 #include "ledger_history.hpp"
 #include "surface_output.hpp"
 

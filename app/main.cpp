@@ -2,12 +2,12 @@
 // errors to exit statuses (1 bad input, 2 divergence). Under mpirun, `run` and
 // `convergence` are cut among the ranks and the first rank prints; the other commands
 // run on the first rank alone.
-#include "case_reference.hpp"
+#include "base/input_error.hpp"
+#include "base/version.hpp"
 #include "cli.hpp"
 #include "commands.hpp"
-#include "input_error.hpp"
+#include "io/case_reference.hpp"
 #include "run_simulation.hpp"
-#include "version.hpp"
 
 #include <cstdio>
 #include <exception>

@@ -2,8 +2,8 @@
 // gathered into the plain arrays io/ writes.
 #pragma once
 
-#include "particle_output.hpp"
-#include "simulation.hpp"
+#include "io/particle_output.hpp"
+#include "stepper/simulation.hpp"
 
 namespace dsph::app {
 

@@ -4,7 +4,7 @@
 #pragma once
 
 #include "run_checkpoint.hpp"
-#include "simulation.hpp"
+#include "stepper/simulation.hpp"
 
 namespace dsph::app {
 

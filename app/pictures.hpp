@@ -2,9 +2,9 @@
 // render.fields, over the tank with the bodies filled.
 #pragma once
 
-#include "case.hpp"
+#include "base/case.hpp"
 #include "field_raster.hpp"
-#include "particle_output.hpp"
+#include "io/particle_output.hpp"
 #include "render/frame.hpp"
 
 #include <filesystem>

@@ -1,7 +1,7 @@
 // Printing the probe readings: a line each.
 #include "probe_report.hpp"
 
-#include "probe_output.hpp"
+#include "io/probe_output.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -3,9 +3,9 @@
 // `deltasph analyse` again from the files, with the same rows.
 #pragma once
 
-#include "case.hpp"
+#include "base/case.hpp"
+#include "io/summary.hpp"
 #include "ledger_history.hpp"
-#include "summary.hpp"
 
 #include <filesystem>
 

@@ -3,9 +3,9 @@
 // on bit for bit.
 #pragma once
 
-#include "case.hpp"
+#include "base/case.hpp"
 #include "ledger_history.hpp"
-#include "simulation.hpp"
+#include "stepper/simulation.hpp"
 
 #include <vector>
 

@@ -2,9 +2,9 @@
 // one flat array of their rows with the column count beside it.
 #include "run_checkpoint.hpp"
 
-#include "checkpoint_file.hpp"
-#include "input_error.hpp"
-#include "version.hpp"
+#include "base/input_error.hpp"
+#include "base/version.hpp"
+#include "io/checkpoint_file.hpp"
 
 #include <cstdio>
 #include <sstream>

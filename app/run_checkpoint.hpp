@@ -5,7 +5,7 @@
 
 #include "interval.hpp"
 #include "ledger_history.hpp"
-#include "simulation.hpp"
+#include "stepper/simulation.hpp"
 
 #include <filesystem>
 #include <string>

@@ -7,11 +7,11 @@
 // prints; the others step beside it.
 #pragma once
 
-#include "case.hpp"
-#include "initial_conditions.hpp"
-#include "particle_output.hpp"
-#include "simulation.hpp"
-#include "solid.hpp"
+#include "base/case.hpp"
+#include "bodies/solid.hpp"
+#include "fluid/initial_conditions.hpp"
+#include "io/particle_output.hpp"
+#include "stepper/simulation.hpp"
 
 #include <memory>
 #include <vector>

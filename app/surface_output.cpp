@@ -1,7 +1,7 @@
 // Node stresses to coefficients, the front stagnation node, and the CSV files.
 #include "surface_output.hpp"
 
-#include "atomic_file.hpp"
+#include "base/atomic_file.hpp"
 
 #include <cmath>
 #include <cstdio>

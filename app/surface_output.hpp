@@ -1,11 +1,11 @@
 // What a body's surface carries at an output time (issue 19): the pressure and wall shear
-// stress at each node (src/surface_stress.hpp) as Cp = (p - p_b) / (rho0 U^2 / 2) and
+// stress at each node (src/readings/surface_stress.hpp) as Cp = (p - p_b) / (rho0 U^2 / 2) and
 // Cf = tau / (rho0 U^2 / 2), with the arc length s and the angle theta from the front
 // stagnation point, for body/*.vtu, surface/<body>_NNNNNN.csv and png/surface_NNNNNN.png.
 #pragma once
 
-#include "particle_output.hpp"
-#include "simulation.hpp"
+#include "io/particle_output.hpp"
+#include "stepper/simulation.hpp"
 
 #include <filesystem>
 #include <string>

@@ -1,10 +1,10 @@
 #include "case_bench.hpp"
 
-#include "case_file.hpp"
+#include "fluid/initial_conditions.hpp"
 #include "geometry/case_scene.hpp"
-#include "initial_conditions.hpp"
-#include "parallel.hpp"
-#include "simulation.hpp"
+#include "io/case_file.hpp"
+#include "neighbours/parallel.hpp"
+#include "stepper/simulation.hpp"
 
 #if DELTASPH_MPI
 #include "decomposition/distributed_fluid.hpp"

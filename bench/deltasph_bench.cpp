@@ -5,9 +5,9 @@
 #if DELTASPH_MPI
 #include "decomposition/mpi_session.hpp"
 #endif
-#include "initial_conditions.hpp"
-#include "parallel.hpp"
-#include "simulation.hpp"
+#include "fluid/initial_conditions.hpp"
+#include "neighbours/parallel.hpp"
+#include "stepper/simulation.hpp"
 
 #include <chrono>
 #include <cmath>

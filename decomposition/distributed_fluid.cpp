@@ -1,14 +1,14 @@
 // Migration, halo and sums of a run cut among ranks, over the row exchange.
 #include "distributed_fluid.hpp"
 
-#include "decomposition/gathered_snapshot.hpp"
-#include "decomposition/mpi_session.hpp"
-#include "decomposition/order_keys.hpp"
-#include "decomposition/row_exchange.hpp"
-#include "decomposition/tile_reduction.hpp"
-#include "ledger.hpp"
-#include "phase_clock.hpp"
-#include "simulation.hpp"
+#include "gathered_snapshot.hpp"
+#include "ledger/ledger.hpp"
+#include "mpi_session.hpp"
+#include "order_keys.hpp"
+#include "row_exchange.hpp"
+#include "stepper/phase_clock.hpp"
+#include "stepper/simulation.hpp"
+#include "tile_reduction.hpp"
 
 #include <algorithm>
 

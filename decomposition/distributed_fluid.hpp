@@ -4,11 +4,11 @@
 // partials in one process's order, so that the run is bitwise one process's.
 #pragma once
 
-#include "case.hpp"
-#include "decomposition/halo_plan.hpp"
-#include "decomposition/mpi_session.hpp"
-#include "initial_conditions.hpp"
-#include "stage_exchange.hpp"
+#include "base/case.hpp"
+#include "fluid/initial_conditions.hpp"
+#include "halo_plan.hpp"
+#include "mpi_session.hpp"
+#include "stepper/stage_exchange.hpp"
 
 #include <memory>
 

@@ -1,9 +1,9 @@
 // Snapshots between one process's order and the ranks' parts, over the row exchange.
 #include "gathered_snapshot.hpp"
 
-#include "decomposition/mpi_session.hpp"
-#include "decomposition/order_keys.hpp"
-#include "decomposition/row_exchange.hpp"
+#include "mpi_session.hpp"
+#include "order_keys.hpp"
+#include "row_exchange.hpp"
 
 #include <stdexcept>
 

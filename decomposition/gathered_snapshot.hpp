@@ -4,7 +4,7 @@
 // one-process snapshot, so that a checkpoint restarts on any number of ranks.
 #pragma once
 
-#include "simulation.hpp"
+#include "stepper/simulation.hpp"
 
 #include <cstdint>
 #include <vector>

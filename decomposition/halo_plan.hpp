@@ -2,7 +2,7 @@
 // the ranks whose halo it is in, i.e. the cells within a given width of their box.
 #pragma once
 
-#include "neighbour_grid.hpp"
+#include "neighbours/neighbour_grid.hpp"
 #include "tile_partition.hpp"
 
 #include <cstdint>

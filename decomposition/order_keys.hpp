@@ -5,7 +5,7 @@
 // visits every cell's particles in the order one process does.
 #pragma once
 
-#include "neighbour_grid.hpp"
+#include "neighbours/neighbour_grid.hpp"
 
 #include <cstdint>
 #include <vector>

@@ -2,7 +2,7 @@
 // box a rank by recursive coordinate bisection of their cost: what each rank owns.
 #pragma once
 
-#include "dimension.hpp"
+#include "base/dimension.hpp"
 
 #include <vector>
 

@@ -2,7 +2,7 @@
 #include "tile_reduction.hpp"
 
 #include "mpi_session.hpp"
-#include "parallel.hpp"
+#include "neighbours/parallel.hpp"
 
 #include <mpi.h>
 

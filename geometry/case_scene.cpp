@@ -1,6 +1,6 @@
 // From a case to the initial particles: geometry/ lays out the lattice and the ghosts,
 // and each body gets the motion its case gives.
-#include "geometry/case_scene.hpp"
+#include "case_scene.hpp"
 
 namespace dsph::geometry {
 

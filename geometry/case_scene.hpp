@@ -2,9 +2,9 @@
 // geometry/, and the core's solids, each body with the motion its case gives.
 #pragma once
 
-#include "case.hpp"
-#include "geometry/scene.hpp"
-#include "solid.hpp"
+#include "base/case.hpp"
+#include "bodies/solid.hpp"
+#include "scene.hpp"
 
 #include <vector>
 

@@ -2,8 +2,8 @@
 // and its sorting into fluid and fixed ghosts inside bodies and beyond walls (section II-A).
 #pragma once
 
-#include "dimension.hpp"
-#include "domain.hpp"
+#include "base/dimension.hpp"
+#include "base/domain.hpp"
 #include "shape.hpp"
 
 #include <cmath>

@@ -2,7 +2,7 @@
 // STL readers (raw body-frame vertices) and the checks that make a valid CCW outline.
 #pragma once
 
-#include "dimension.hpp"
+#include "base/dimension.hpp"
 
 #include <string>
 #include <vector>

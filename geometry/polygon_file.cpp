@@ -2,8 +2,8 @@
 // no CGAL here.
 #include "outline.hpp"
 
+#include "base/text_fields.hpp"
 #include "scene.hpp"
-#include "text_fields.hpp"
 
 #include <cerrno>
 #include <cmath>

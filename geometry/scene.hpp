@@ -2,10 +2,10 @@
 // lattice, body nodes, fixed ghost particles with mirror nodes). No CGAL type appears here.
 #pragma once
 
-#include "body_shape.hpp"
-#include "dimension.hpp"
-#include "domain.hpp"
-#include "input_error.hpp"
+#include "base/dimension.hpp"
+#include "base/domain.hpp"
+#include "base/input_error.hpp"
+#include "bodies/body_shape.hpp"
 
 #include <stdexcept>
 #include <string>
@@ -18,7 +18,7 @@ namespace dsph::geometry {
 // it is and exit 1.
 using dsph::InputError;
 
-// One body outline as a case file describes it (src/body_shape.hpp).
+// One body outline as a case file describes it (src/bodies/body_shape.hpp).
 using OutlineSpec = dsph::BodyShape;
 
 struct SceneSpec {

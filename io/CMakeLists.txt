@@ -26,7 +26,7 @@ add_library(deltasph_io
 include(vtk_output.cmake)
 target_sources(deltasph_io PRIVATE ${DELTASPH_VTK_OUTPUT_SOURCES})
 target_link_libraries(deltasph_io PRIVATE ${DELTASPH_VTK_OUTPUT_LIBRARIES})
-target_include_directories(deltasph_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+target_include_directories(deltasph_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..
                                        PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(deltasph_io PUBLIC deltasph_core
                                   PUBLIC tomlplusplus::tomlplusplus PRIVATE nlohmann_json::nlohmann_json)

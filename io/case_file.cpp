@@ -2,7 +2,7 @@
 // gathered into a Case.
 #include "case_file.hpp"
 
-#include "atomic_file.hpp"
+#include "base/atomic_file.hpp"
 #include "case_reader.hpp"
 #include "case_schema.hpp"
 #include "default_case.hpp"

@@ -3,8 +3,8 @@
 // as TOML text to be written next to the results.
 #pragma once
 
-#include "case.hpp"
-#include "input_error.hpp"
+#include "base/case.hpp"
+#include "base/input_error.hpp"
 
 #include <filesystem>
 #include <string>

@@ -2,8 +2,8 @@
 // for its type, and every refusal names the file and line (or the --set override).
 #pragma once
 
-#include "dimension.hpp"
-#include "input_error.hpp"
+#include "base/dimension.hpp"
+#include "base/input_error.hpp"
 
 #include <toml++/toml.h>
 

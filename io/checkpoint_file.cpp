@@ -3,7 +3,7 @@
 // exception naming the file and the reason, never a crash or a silently different restart.
 #include "checkpoint_file.hpp"
 
-#include "atomic_file.hpp"
+#include "base/atomic_file.hpp"
 #include "hdf5_support.hpp"
 
 #include <algorithm>

@@ -2,7 +2,7 @@
 // identities can be checked from the file to round-off.
 #include "csv_table.hpp"
 
-#include "atomic_file.hpp"
+#include "base/atomic_file.hpp"
 
 #include <cstdio>
 #include <cstdlib>

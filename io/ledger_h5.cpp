@@ -2,7 +2,7 @@
 // column by one row and flushes, so the file on disk is whole after every append.
 #include "ledger_h5.hpp"
 
-#include "atomic_file.hpp"
+#include "base/atomic_file.hpp"
 #include "hdf5_support.hpp"
 
 #include <algorithm>

@@ -2,8 +2,8 @@
 // about separators, so that a missing value never shifts the columns silently.
 #include "motion_table.hpp"
 
-#include "input_error.hpp"
-#include "text_fields.hpp"
+#include "base/input_error.hpp"
+#include "base/text_fields.hpp"
 
 #include <cerrno>
 #include <cmath>

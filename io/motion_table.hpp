@@ -2,7 +2,7 @@
 // core's MotionTableRow, with every refusal naming the file and the line.
 #pragma once
 
-#include "body_motion.hpp"
+#include "bodies/body_motion.hpp"
 
 #include <string>
 #include <vector>

@@ -2,7 +2,7 @@
 // VTK's own XML writer; see particle_output.hpp. The only file that touches VTK types.
 #include "particle_output.hpp"
 
-#include "atomic_file.hpp"
+#include "base/atomic_file.hpp"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>

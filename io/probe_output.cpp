@@ -1,7 +1,7 @@
 // probes.csv as text, probes.h5 through the HDF5 C API.
 #include "probe_output.hpp"
 
-#include "atomic_file.hpp"
+#include "base/atomic_file.hpp"
 #include "hdf5_support.hpp"
 
 #include <cstdio>

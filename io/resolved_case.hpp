@@ -2,7 +2,7 @@
 // defaults filled, units in comments, and the values derived from alternatives.
 #pragma once
 
-#include "case.hpp"
+#include "base/case.hpp"
 
 #include <toml++/toml.h>
 

@@ -1,8 +1,8 @@
 // summary.json through nlohmann::json.
 #include "summary.hpp"
 
-#include "atomic_file.hpp"
-#include "version.hpp"
+#include "base/atomic_file.hpp"
+#include "base/version.hpp"
 
 #include <cmath>
 #include <fstream>

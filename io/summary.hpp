@@ -2,8 +2,8 @@
 // closing figures), written atomically at the end of a run.
 #pragma once
 
-#include "force_statistics.hpp"
-#include "probe_readings.hpp"
+#include "readings/force_statistics.hpp"
+#include "readings/probe_readings.hpp"
 
 #include <filesystem>
 #include <optional>

@@ -1,7 +1,7 @@
 // The .pvd collection around a series of .vtu files; see vtk_series.hpp.
 #include "vtk_series.hpp"
 
-#include "atomic_file.hpp"
+#include "base/atomic_file.hpp"
 
 #include <charconv>
 #include <cstdio>

@@ -1,10 +1,10 @@
 // Line charts with vtkChartXY in a vtkContextView that renders into the off-screen
 // OSMesa window instead of the X window the view would make for itself.
-#include "render/chart.hpp"
+#include "chart.hpp"
 
-#include "render/colours.hpp"
-#include "render/detail/picture_window.hpp"
-#include "render/detail/text_style.hpp"
+#include "colours.hpp"
+#include "detail/picture_window.hpp"
+#include "detail/text_style.hpp"
 
 #include <vtkAxis.h>
 #include <vtkChartLegend.h>

@@ -1,8 +1,8 @@
 // The diverging colour table of field pictures, computed once with VTK's Msh
 // interpolation between the two end colours of colours.hpp.
-#include "render/colours.hpp"
+#include "colours.hpp"
 
-#include "render/detail/diverging_table.hpp"
+#include "detail/diverging_table.hpp"
 
 #include <vtkColorTransferFunction.h>
 #include <vtkNew.h>

@@ -1,5 +1,5 @@
 // Checks that a Frame describes a picture that can be drawn; see frame.hpp.
-#include "render/frame.hpp"
+#include "frame.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -1,13 +1,13 @@
 // Tracker and field pictures: a point cloud on the shared scene, coloured directly by band
 // or through the diverging lookup table, plus the field's scalar bar.
-#include "render/particle_pictures.hpp"
+#include "particle_pictures.hpp"
 
-#include "render/colours.hpp"
-#include "render/detail/diverging_table.hpp"
-#include "render/detail/layout.hpp"
-#include "render/detail/picture_window.hpp"
-#include "render/detail/scene.hpp"
-#include "render/detail/text_style.hpp"
+#include "colours.hpp"
+#include "detail/diverging_table.hpp"
+#include "detail/layout.hpp"
+#include "detail/picture_window.hpp"
+#include "detail/scene.hpp"
+#include "detail/text_style.hpp"
 
 #include <vtkActor.h>
 #include <vtkCellArray.h>

@@ -2,7 +2,7 @@
 // band, and any scalar field (vorticity, pressure) on a diverging colour map.
 #pragma once
 
-#include "render/frame.hpp"
+#include "frame.hpp"
 
 #include <array>
 #include <string>

@@ -1,37 +1,48 @@
-# The delta-SPH core: no CGAL, VTK or HDF5 here.
+# The delta-SPH core: no CGAL, VTK, HDF5 or MPI here. One library in rooms, one concept
+# each; a file includes its own room's headers by name and another room's as
+# "room/name.hpp" (this folder is the include root), the other libraries' as
+# "io/name.hpp" and so on from the repository's root.
 add_library(deltasph_core
-  acoustic_modes.cpp
-  atomic_file.cpp
-  background_pressure.cpp
-  body_clearance.cpp
-  body_motion.cpp
-  density_gradient.cpp
-  fluid_fields.cpp
-  fluid_rhs.cpp
-  force_statistics.cpp
-  ghost_extension.cpp
-  mls_interpolation.cpp
-  ghost_particles.cpp
-  ghost_traction.cpp
-  instruction_set.cpp
-  initial_conditions.cpp
-  ledger.cpp
-  neighbour_grid.cpp
-  neighbour_loop.cpp
-  open_boundary.cpp
-  open_buffers.cpp
-  parallel.cpp
-  probe_readings.cpp
-  probes.cpp
-  runge_kutta.cpp
-  scheme.cpp
-  simulation.cpp
-  simulation_readings.cpp
-  solid.cpp
-  surface_stress.cpp
-  time_step.cpp
-  trackers.cpp
-  vorticity.cpp)
+  # base/: the case as plain data, the tank, the dimension, input errors, whole-file writing
+  base/atomic_file.cpp
+  # neighbours/: the cell grid, the one loop over particles and neighbours, lanes, threads, instruction sets
+  neighbours/instruction_set.cpp
+  neighbours/neighbour_grid.cpp
+  neighbours/neighbour_loop.cpp
+  neighbours/parallel.cpp
+  # fluid/: the fluid's terms of eq. (1)-(2): kernel, state equation, pair terms, the density gradient, shifting, the right-hand side
+  fluid/background_pressure.cpp
+  fluid/density_gradient.cpp
+  fluid/fluid_fields.cpp
+  fluid/fluid_rhs.cpp
+  fluid/initial_conditions.cpp
+  fluid/scheme.cpp
+  fluid/vorticity.cpp
+  # bodies/: solids, their motion, their ghosts and the ghost extension, wall transport, clearance
+  bodies/body_clearance.cpp
+  bodies/body_motion.cpp
+  bodies/ghost_extension.cpp
+  bodies/ghost_particles.cpp
+  bodies/ghost_traction.cpp
+  bodies/mls_interpolation.cpp
+  bodies/solid.cpp
+  # open_sides/: the inflow and outflow and their buffer particles
+  open_sides/open_boundary.cpp
+  open_sides/open_buffers.cpp
+  # ledger/: the energy ledger's powers, rows and integrals
+  ledger/ledger.cpp
+  # readings/: probes, surface stress, force statistics, trackers, convergence orders
+  readings/acoustic_modes.cpp
+  readings/force_statistics.cpp
+  readings/probe_readings.cpp
+  readings/probes.cpp
+  readings/surface_stress.cpp
+  readings/trackers.cpp
+  # stepper/: the state, Runge-Kutta, the time step and the Simulation that steps a case
+  stepper/runge_kutta.cpp
+  stepper/simulation.cpp
+  stepper/simulation_readings.cpp
+  stepper/time_step.cpp)
 target_include_directories(deltasph_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(deltasph_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 target_compile_definitions(deltasph_core PUBLIC DELTASPH_VERSION="${PROJECT_VERSION}")

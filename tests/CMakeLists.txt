@@ -49,6 +49,11 @@ if(NOT DELTASPH_SANITIZE AND NOT DELTASPH_CORE_ONLY)
   catch_discover_tests(boundary_tests TEST_PREFIX "boundary: " PROPERTIES TIMEOUT 1200 PROCESSORS 2)
 endif()
 
+# The libraries' layers as their include lines show them: core < geometry, io, render,
+# decomposition < app, bench.
+add_test(NAME "layers: every include runs down a layer, the outside libraries stay in theirs"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layers.sh ${PROJECT_SOURCE_DIR})
+
 if(NOT DELTASPH_CORE_ONLY)
   foreach(sub io io_vtk io_hdf5 geometry render app decomposition)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)

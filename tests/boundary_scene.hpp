@@ -2,9 +2,9 @@
 // geometry/ (fluid lattice, bodies, walls), and the moving ellipse the ledger tests use.
 #pragma once
 
+#include "fluid/initial_conditions.hpp"
 #include "geometry/case_scene.hpp"
-#include "initial_conditions.hpp"
-#include "simulation.hpp"
+#include "stepper/simulation.hpp"
 
 namespace dsph::boundary_test {
 

@@ -2,8 +2,8 @@
 // lattice, flat plates of ghosts at any angle and motion, fields given as functions.
 #pragma once
 
-#include "initial_conditions.hpp"
-#include "simulation.hpp"
+#include "fluid/initial_conditions.hpp"
+#include "stepper/simulation.hpp"
 
 #include <cmath>
 #include <vector>

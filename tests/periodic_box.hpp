@@ -2,7 +2,7 @@
 // Re = 100 (U = L = 1, nu = 0.01), c0 = 10 U, to t = 1, at dx = 1/n.
 #pragma once
 
-#include "case.hpp"
+#include "base/case.hpp"
 
 namespace dsph::test {
 

@@ -1,12 +1,12 @@
-// The background pressure a case gets when it names none (src/background_pressure.hpp):
+// The background pressure a case gets when it names none (src/fluid/background_pressure.hpp):
 // the rule's figures for the shipped flows, and, on the moving cylinder, that the fluid
 // stays out of tension with it.
-#include "background_pressure.hpp"
-#include "case_file.hpp"
+#include "fluid/background_pressure.hpp"
+#include "fluid/initial_conditions.hpp"
 #include "geometry/case_scene.hpp"
-#include "initial_conditions.hpp"
-#include "simulation.hpp"
-#include "time_step.hpp"
+#include "io/case_file.hpp"
+#include "stepper/simulation.hpp"
+#include "stepper/time_step.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,8 +1,8 @@
 // Bodies that lie, or whose motion would carry them, within the kernel support 2h of a wall
 // or of each other, or into them, before the run's end are refused before it starts, with
 // the gap, the time it would happen and, at the start, the resolution that resolves it.
-#include "body_clearance.hpp"
-#include "input_error.hpp"
+#include "base/input_error.hpp"
+#include "bodies/body_clearance.hpp"
 
 #include <catch2/catch.hpp>
 

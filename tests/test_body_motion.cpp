@@ -1,6 +1,6 @@
 // The prescribed motion laws: closed-form positions, velocities and accelerations agree with
 // each other by finite differences, and each law meets its defining numbers.
-#include "body_motion.hpp"
+#include "bodies/body_motion.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -2,8 +2,8 @@
 // by the Neumann condition), Poiseuille flow between plates (no-slip by the ghost
 // velocities), and Galilean invariance of a moving body.
 #include "boundary_scene.hpp"
-#include "initial_conditions.hpp"
-#include "simulation.hpp"
+#include "fluid/initial_conditions.hpp"
+#include "stepper/simulation.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -2,8 +2,8 @@
 // fluid-ghost pairs (eq. 12) against independent numbers: buoyancy of a body at rest and
 // the added mass of one accelerated from rest (which needs the ghosts' u_B).
 #include "boundary_scene.hpp"
-#include "initial_conditions.hpp"
-#include "simulation.hpp"
+#include "fluid/initial_conditions.hpp"
+#include "stepper/simulation.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,9 +1,9 @@
 // The paper's moving cylinder (cases/cylinder.toml, D/dx = 20) end to end: no
 // divergence, no particle lost into the body, the ledger's identities to round-off.
-#include "case_file.hpp"
+#include "fluid/initial_conditions.hpp"
 #include "geometry/case_scene.hpp"
-#include "initial_conditions.hpp"
-#include "simulation.hpp"
+#include "io/case_file.hpp"
+#include "stepper/simulation.hpp"
 
 #include <catch2/catch.hpp>
 

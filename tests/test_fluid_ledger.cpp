@@ -1,8 +1,8 @@
 // The fluid part of the energy ledger: the identity of eq. (16) at every stage to
 // round-off, the signs of P_V and P_delta, and results independent of the thread count.
-#include "initial_conditions.hpp"
-#include "parallel.hpp"
-#include "simulation.hpp"
+#include "fluid/initial_conditions.hpp"
+#include "neighbours/parallel.hpp"
+#include "stepper/simulation.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,7 +1,7 @@
 // Force statistics from forces.csv's columns: a synthetic history of known mean,
 // amplitude and frequency is read back, the frequency within the stated resolution.
-#include "acoustic_modes.hpp"
-#include "force_statistics.hpp"
+#include "readings/acoustic_modes.hpp"
+#include "readings/force_statistics.hpp"
 
 #include <catch2/catch.hpp>
 

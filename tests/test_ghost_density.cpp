@@ -1,7 +1,7 @@
 // Ghosts in the density gradient and the delta-term of eq. (1)-(2): <grad rho> exact and
 // D_i = 0 for a linear density beside a wall, and both against brute-force sums.
-#include "density_gradient.hpp"
-#include "fluid_rhs.hpp"
+#include "fluid/density_gradient.hpp"
+#include "fluid/fluid_rhs.hpp"
 #include "ghost_plates.hpp"
 
 #include <Eigen/LU>

@@ -1,10 +1,10 @@
 // The initial scene without holes: the lattice cut at the body's surface itself, so that
 // the kernel sum sum_j W_ij V_j over fluid and the ghosts a particle sees is 1 for every
 // particle of the first layers round a body, smooth or with corners and thin tips.
+#include "bodies/solid.hpp"
 #include "boundary_scene.hpp"
-#include "case_file.hpp"
-#include "simulation.hpp"
-#include "solid.hpp"
+#include "io/case_file.hpp"
+#include "stepper/simulation.hpp"
 
 #include <catch2/catch.hpp>
 

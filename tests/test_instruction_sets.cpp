@@ -1,7 +1,7 @@
 // The pair loops and the neighbour search compiled for each instruction set
 // (instruction_set.hpp) give the same bits.
 #include "ghost_plates.hpp"
-#include "instruction_set.hpp"
+#include "neighbours/instruction_set.hpp"
 
 #include <catch2/catch.hpp>
 

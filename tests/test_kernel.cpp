@@ -1,7 +1,7 @@
 // Kernel tests: normalisation, zero gradient sum and the first moment on a lattice.
-#include "kernel.hpp"
+#include "fluid/kernel.hpp"
 
-#include "dimension.hpp"
+#include "base/dimension.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -2,8 +2,8 @@
 // for each viscous extension, signs the paper proves, per-solid columns adding up,
 // and the integrated balance converging like dt^4.
 #include "boundary_scene.hpp"
-#include "initial_conditions.hpp"
-#include "simulation.hpp"
+#include "fluid/initial_conditions.hpp"
+#include "stepper/simulation.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,5 +1,5 @@
 // The neighbour grid against a brute-force N^2 search, open and periodic.
-#include "neighbour_grid.hpp"
+#include "neighbours/neighbour_grid.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,6 +1,6 @@
 // The particle loop: its cell blocks against the grid's cells, its neighbour lists
 // against a brute-force search, and the lists a pass keeps against a fresh search.
-#include "neighbour_loop.hpp"
+#include "neighbours/neighbour_loop.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,10 +1,10 @@
 // Open sides (open_boundary.hpp, open_buffers.hpp, outflow_fields.hpp) on their own: the
 // outflow's laws against the linear acoustics they come from, the inflow's rows against
 // the lattice they continue, and what crosses a side in a short run.
-#include "initial_conditions.hpp"
-#include "open_buffers.hpp"
-#include "outflow_fields.hpp"
-#include "simulation.hpp"
+#include "fluid/initial_conditions.hpp"
+#include "open_sides/open_buffers.hpp"
+#include "open_sides/outflow_fields.hpp"
+#include "stepper/simulation.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -4,7 +4,7 @@
 // back, and the ledger's identity holds at every stage with the open sides' columns,
 // its balance falling like dt^4.
 #include "boundary_scene.hpp"
-#include "case_file.hpp"
+#include "io/case_file.hpp"
 
 #include <catch2/catch.hpp>
 

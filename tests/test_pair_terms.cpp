@@ -1,10 +1,10 @@
 // Pair terms: exact (anti)symmetry, conservation by the full right-hand side, a
 // uniform state at rest, and exactness of the renormalised gradient for linear fields.
-#include "density_gradient.hpp"
-#include "initial_conditions.hpp"
-#include "kernel.hpp"
-#include "pair_terms.hpp"
-#include "simulation.hpp"
+#include "fluid/density_gradient.hpp"
+#include "fluid/initial_conditions.hpp"
+#include "fluid/kernel.hpp"
+#include "fluid/pair_terms.hpp"
+#include "stepper/simulation.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,9 +1,9 @@
 // The paper's two cases at low resolution: the moving cylinder over its start against
 // stored reference values, and the ellipse through its stop to tU/D = 25.
 #include "boundary_scene.hpp"
-#include "case_file.hpp"
-#include "initial_conditions.hpp"
-#include "simulation.hpp"
+#include "fluid/initial_conditions.hpp"
+#include "io/case_file.hpp"
+#include "stepper/simulation.hpp"
 
 #include <catch2/catch.hpp>
 

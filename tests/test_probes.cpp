@@ -1,8 +1,8 @@
-// Probes (src/probes.hpp): the Shepard interpolation reads a uniform stream exactly and a
+// Probes (src/readings/probes.hpp): the Shepard interpolation reads a uniform stream exactly and a
 // Taylor-Green vortex to the accuracy of the flow itself.
-#include "initial_conditions.hpp"
+#include "fluid/initial_conditions.hpp"
 #include "periodic_box.hpp"
-#include "simulation.hpp"
+#include "stepper/simulation.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,6 +1,6 @@
 // The observed order and Richardson estimate of three resolutions (richardson.hpp)
 // against figures made with a known order and limit.
-#include "richardson.hpp"
+#include "readings/richardson.hpp"
 
 #include <catch2/catch.hpp>
 

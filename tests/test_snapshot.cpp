@@ -1,7 +1,7 @@
 // A snapshot restored into a fresh simulation of the same case continues the run bit
 // for bit: the basis of checkpoints and restarts.
-#include "initial_conditions.hpp"
-#include "simulation.hpp"
+#include "fluid/initial_conditions.hpp"
+#include "stepper/simulation.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,6 +1,6 @@
-// The surface pressure reading (src/surface_stress.hpp) on a field given exactly at
+// The surface pressure reading (src/readings/surface_stress.hpp) on a field given exactly at
 // lattice points round a circle: what is left is the reading's own error, not the flow's.
-#include "surface_stress.hpp"
+#include "readings/surface_stress.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -8,9 +8,9 @@
 // the decay over [0, 1] by +86 % at dx = 1/50 and +13.1 % at 1/100. At h/dx = 3 it is
 // +52 % at 1/50 and +2.4 % at 1/100. The default delta_plus shifting keeps the lattice
 // from stretching: at h/dx = 2 the decay is within 1 % at 1/50 and 1/100.
-#include "initial_conditions.hpp"
+#include "fluid/initial_conditions.hpp"
 #include "periodic_box.hpp"
-#include "simulation.hpp"
+#include "stepper/simulation.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,9 +1,9 @@
 // Results that do not depend on the thread count, on a system where the threads really
 // share the work: a moving body with ghosts, thousands of cells, both threads in the loops.
 #include "boundary_scene.hpp"
-#include "initial_conditions.hpp"
-#include "neighbour_loop.hpp"
-#include "simulation.hpp"
+#include "fluid/initial_conditions.hpp"
+#include "neighbours/neighbour_loop.hpp"
+#include "stepper/simulation.hpp"
 
 #include <catch2/catch.hpp>
 

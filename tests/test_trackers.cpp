@@ -1,8 +1,8 @@
 // Passive Lagrangian trackers: seeding, transport by the interpolated SPH velocity, and
 // projection out of bodies.
-#include "initial_conditions.hpp"
-#include "parallel.hpp"
-#include "simulation.hpp"
+#include "fluid/initial_conditions.hpp"
+#include "neighbours/parallel.hpp"
+#include "stepper/simulation.hpp"
 
 #include <catch2/catch.hpp>
 

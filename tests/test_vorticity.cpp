@@ -1,7 +1,7 @@
 // The SPH vorticity written to the particle files, against the Taylor-Green vortex's
 // omega = 2 k U cos(kx) cos(ky).
-#include "initial_conditions.hpp"
-#include "simulation.hpp"
+#include "fluid/initial_conditions.hpp"
+#include "stepper/simulation.hpp"
 
 #include <catch2/catch.hpp>
 

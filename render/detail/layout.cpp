@@ -1,5 +1,5 @@
 // Layout arithmetic of particle pictures; see layout.hpp.
-#include "render/detail/layout.hpp"
+#include "layout.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 // OSMesa context creation and the check that the executable is set up for it.
-#include "render/detail/offscreen_context.hpp"
+#include "offscreen_context.hpp"
 
 #include <GL/osmesa.h>
 #include <dlfcn.h>

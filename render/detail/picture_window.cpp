@@ -1,7 +1,7 @@
 // Off-screen VTK window on OSMesa and PNG output; see picture_window.hpp.
-#include "render/detail/picture_window.hpp"
+#include "picture_window.hpp"
 
-#include "atomic_file.hpp"
+#include "base/atomic_file.hpp"
 
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>

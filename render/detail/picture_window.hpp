@@ -2,7 +2,7 @@
 // what it rendered into a PNG file. Private to the render library.
 #pragma once
 
-#include "render/detail/offscreen_context.hpp"
+#include "offscreen_context.hpp"
 
 #include <string>
 

@@ -1,8 +1,8 @@
 // Tank, bodies, label, camera and point cloud of particle pictures; see scene.hpp.
-#include "render/detail/scene.hpp"
+#include "scene.hpp"
 
 #include "render/colours.hpp"
-#include "render/detail/text_style.hpp"
+#include "text_style.hpp"
 
 #include <vtkActor.h>
 #include <vtkCamera.h>

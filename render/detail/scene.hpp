@@ -2,7 +2,7 @@
 // the bodies, the tank outline and the label, and a point cloud of particles.
 #pragma once
 
-#include "render/detail/layout.hpp"
+#include "layout.hpp"
 #include "render/frame.hpp"
 
 #include <vtkSmartPointer.h>

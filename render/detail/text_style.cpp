@@ -1,5 +1,5 @@
 // Font selection for all text; see text_style.hpp.
-#include "render/detail/text_style.hpp"
+#include "text_style.hpp"
 
 #include "render/colours.hpp"
 

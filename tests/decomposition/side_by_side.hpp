@@ -5,8 +5,8 @@
 
 #include "decomposition/mpi_session.hpp"
 #include "decomposition/row_exchange.hpp"
-#include "ledger.hpp"
-#include "simulation.hpp"
+#include "ledger/ledger.hpp"
+#include "stepper/simulation.hpp"
 
 #include <algorithm>
 #include <vector>

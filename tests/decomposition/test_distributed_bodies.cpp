@@ -3,11 +3,11 @@
 // cut again as it moves, its ghosts extended by the rank that holds their mirror nodes, every
 // ledger row (the solids' powers and forces with it), every particle's state and every tracker's
 // position bitwise the same.
-#include "case_file.hpp"
 #include "decomposition/distributed_fluid.hpp"
 #include "decomposition/gathered_snapshot.hpp"
 #include "decomposition/mpi_session.hpp"
 #include "geometry/case_scene.hpp"
+#include "io/case_file.hpp"
 #include "side_by_side.hpp"
 
 #include <catch2/catch.hpp>

@@ -8,8 +8,8 @@
 #include "decomposition/order_keys.hpp"
 #include "decomposition/row_exchange.hpp"
 #include "decomposition/tile_reduction.hpp"
-#include "kernel.hpp"
-#include "neighbour_loop.hpp"
+#include "fluid/kernel.hpp"
+#include "neighbours/neighbour_loop.hpp"
 
 #include <catch2/catch.hpp>
 

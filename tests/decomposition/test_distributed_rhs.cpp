@@ -4,16 +4,16 @@
 // power bitwise the same. The halo goes out twice, as a distributed stage will send it:
 // the state before the passes, the density gradient of the halo's particles between
 // them.
-#include "../periodic_box.hpp"
 #include "decomposition/halo_plan.hpp"
 #include "decomposition/mpi_session.hpp"
 #include "decomposition/order_keys.hpp"
 #include "decomposition/row_exchange.hpp"
 #include "decomposition/tile_reduction.hpp"
-#include "density_gradient.hpp"
-#include "fluid_rhs.hpp"
-#include "initial_conditions.hpp"
-#include "simulation.hpp"
+#include "fluid/density_gradient.hpp"
+#include "fluid/fluid_rhs.hpp"
+#include "fluid/initial_conditions.hpp"
+#include "stepper/simulation.hpp"
+#include "tests/periodic_box.hpp"
 
 #include <catch2/catch.hpp>
 

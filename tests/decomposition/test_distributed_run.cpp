@@ -1,9 +1,9 @@
 // A Simulation cut among the ranks (DistributedFluid) against one process's: the
 // Taylor-Green box over many steps, with migrations, gives every sampled ledger row and
 // the final state of every particle bitwise the same.
-#include "../periodic_box.hpp"
 #include "decomposition/distributed_fluid.hpp"
 #include "side_by_side.hpp"
+#include "tests/periodic_box.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -2,7 +2,7 @@
 // wall nodes, periodic axes without walls, and the fluid lattice of an empty tank.
 #include "helpers.hpp"
 
-#include "initial_conditions.hpp"
+#include "fluid/initial_conditions.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,6 +1,6 @@
 // Case files: defaults filled, alternatives resolved, overrides applied, and every
 // kind of bad input refused with a message naming the key.
-#include "case_file.hpp"
+#include "io/case_file.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,8 +1,8 @@
 // The CSV tables' reader: what CsvTable writes reads back number for number (17 digits), and
 // a damaged file is refused naming its line.
-#include "csv_table.hpp"
+#include "io/csv_table.hpp"
 
-#include "../io_hdf5/scratch.hpp"
+#include "tests/io_hdf5/scratch.hpp"
 
 #include <catch2/catch.hpp>
 

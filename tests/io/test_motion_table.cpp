@@ -1,8 +1,8 @@
 // The motion table reader: a good table reads back number for number, and every kind of
 // malformed table is refused with its own message naming the file and the line.
-#include "motion_table.hpp"
+#include "io/motion_table.hpp"
 
-#include "input_error.hpp"
+#include "base/input_error.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -2,8 +2,8 @@
 // the default of the struct member the key fills (Case, its bodies, probes and open
 // sides), so that a case built in code and one read from a file agree. A key with a
 // schema default and no member to compare with fails the test.
-#include "case.hpp"
-#include "case_schema.hpp"
+#include "base/case.hpp"
+#include "io/case_schema.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,7 +1,7 @@
 // checkpoint.h5 read back bit for bit, and refused with a CheckpointError naming the file
 // when it is truncated, has a byte flipped anywhere, is not HDF5, is not ours, or is missing.
 #define CATCH_CONFIG_MAIN
-#include "checkpoint_file.hpp"
+#include "io/checkpoint_file.hpp"
 
 #include "scratch.hpp"
 

@@ -1,6 +1,6 @@
 // ledger.h5 read back exactly, with every appended row already on disk while the writer
 // still holds the file: read in this process, from a copy of its bytes, and by h5dump.
-#include "ledger_h5.hpp"
+#include "io/ledger_h5.hpp"
 
 #include "scratch.hpp"
 

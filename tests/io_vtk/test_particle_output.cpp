@@ -1,8 +1,8 @@
 // The .vtu/.pvd output read back independently: VTK's own XML reader for the .vtu files,
 // plain text for the .pvd collection; plus restarts, errors and the time for 10⁶ particles.
 #define CATCH_CONFIG_MAIN
-#include "particle_output.hpp"
-#include "vtk_series.hpp"
+#include "io/particle_output.hpp"
+#include "io/vtk_series.hpp"
 #include "vtu_fixtures.hpp"
 
 #include <catch2/catch.hpp>

@@ -1,7 +1,7 @@
 // A particle frame cut into pieces (one a rank): the .pvtu that joins them, read back by
 // VTK's parallel reader, and a restarted series that drops later frames' pieces.
-#include "particle_output.hpp"
-#include "vtk_series.hpp"
+#include "io/particle_output.hpp"
+#include "io/vtk_series.hpp"
 #include "vtu_fixtures.hpp"
 
 #include <catch2/catch.hpp>

@@ -2,7 +2,7 @@
 // a lossy path, and VTK's reader of a .vtu.
 #pragma once
 
-#include "particle_output.hpp"
+#include "io/particle_output.hpp"
 
 #include <catch2/catch.hpp>
 

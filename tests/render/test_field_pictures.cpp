@@ -2,7 +2,7 @@
 // so that a disordered particle set shows no background through the fluid.
 #include "png_pixels.hpp"
 
-#include "pictures.hpp"
+#include "app/pictures.hpp"
 #include "render/particle_pictures.hpp"
 
 #include <catch2/catch.hpp>

@@ -2,8 +2,8 @@
 // colour, read back from the PNG's pixels.
 #include "png_pixels.hpp"
 
-#include "ledger.hpp"
-#include "ledger_plots.hpp"
+#include "app/ledger_plots.hpp"
+#include "ledger/ledger.hpp"
 #include "render/colours.hpp"
 
 #include <catch2/catch.hpp>

@@ -1,0 +1,702 @@
+// One step: particles reordered by cell, then four RK4 stages, each of which places
+// the neighbour grid and evaluates the fluid right-hand side and the ledger powers.
+#include "simulation.hpp"
+
+#include "fluid/density_gradient.hpp"
+#include "fluid/fluid_rhs.hpp"
+#include "neighbours/instruction_set.hpp"
+#include "neighbours/parallel.hpp"
+#include "phase_clock.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace dsph {
+
+SchemeParameters make_scheme(const Case& c) {
+  return SchemeParameters(c);
+}
+
+double grid_pad(const Case& c) {
+  return 2.0 * c.h() + 2.0 * c.resolution.dx;
+}
+
+Simulation::Simulation(const Case& c, FluidParticles particles, std::vector<Solid> solids,
+                       std::shared_ptr<StageExchange> exchange)
+    : case_(c), scheme_(make_scheme(c)), viscous_(c.scheme.viscous_extension),
+      solids_(std::move(solids)), ghost_grid_(c.domain, scheme_.kernel.support(), grid_pad(c)),
+      time_step_(choose_time_step(c)),
+      tracker_interpolation_(c.domain, scheme_.kernel.support(), grid_pad(c)),
+      grid_(c.domain, scheme_.kernel.support(), grid_pad(c)), exchange_(std::move(exchange)) {
+  // Chosen here, before any pass: a bad DELTASPH_ISA stops the run before it starts.
+  pair_loop_instruction_set();
+  // The open sides as solids of their own after the case's, for their ledger columns; their
+  // buffer particles follow the fixed ghosts.
+  std::int32_t open_solid[2] = {-1, -1};
+  for (int side = 0; side < 2; ++side)
+    if (side == 0 ? c.open.inflow.has_value() : c.open.outflow.has_value()) {
+      Solid open;
+      open.name = side == 0 ? "inflow" : "outflow";
+      open_solid[side] = static_cast<std::int32_t>(solids_.size());
+      open_solids_.push_back(open_solid[side]);
+      open_tally_.emplace_back();
+      solids_.push_back(std::move(open));
+    }
+  open_ = OpenBuffers(c, open_solid[0], open_solid[1]);
+  ghosts_.layout(solids_, c.fluid.rho0 * c.resolution.dx * c.resolution.dx);
+  if (c.open.outflow) {
+    ghosts_.outflow_treatment = c.open.outflow->treatment;
+    ghosts_.outflow_pressure = c.open.outflow->pressure_or(c.fluid.p_background);
+  }
+  ghost_sight_planes_ = ghosts_.sight_planes(c.h());
+  fixed_sight_planes_ = ghost_sight_planes_.size();
+  resize_open_ghosts();
+  TrackerSeeds seeds = seed_trackers(c, solids_);
+  layout_ = StateLayout(particles.size(), seeds.size());
+  tracker_bands_ = std::move(seeds.band);
+  const std::size_t n = particles.size();
+  y_.assign(layout_.size(), 0.0);
+  StateView<double> y(layout_, y_.data());
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int a = 0; a < dim; ++a) {
+      y.r[a][i] = particles.r[a][i];
+      y.u[a][i] = particles.u[a][i];
+    }
+    y.rho[i] = particles.rho[i];
+  }
+  for (int a = 0; a < dim; ++a)
+    std::copy(seeds.r[a].begin(), seeds.r[a].end(), y.tracker[a]);
+  mass_ = std::move(particles.mass);
+  residual_floor_ = 1e-3 * c.fluid.rho0 * std::pow(c.reference.U, 3) * c.reference.L;
+  fields_.resize(n); // the density-gradient pass sizes the shift velocity
+  initial_ = exchange_ ? exchange_->initial_energies()
+                       : compute_energies(state(), mass_.data(), n, scheme_.eos, scheme_.gravity);
+  if (exchange_)
+    home_tiles_now();
+}
+
+std::vector<std::int32_t> Simulation::tiles_of_cells_now() const {
+  const std::size_t n = layout_.fluid();
+  const StateView<const double> y = state();
+  std::vector<std::int32_t> tiles(n);
+  for (std::size_t i = 0; i < n; ++i)
+    tiles[i] = grid_.tile_of(
+        grid_.cell_of(Vec(case_.domain.wrap(0, y.r[0][i]), case_.domain.wrap(1, y.r[1][i]))));
+  return tiles;
+}
+
+void Simulation::home_tiles_now() {
+  home_tile_ = tiles_of_cells_now();
+  home_tiles_fresh_ = true;
+}
+
+void Simulation::evaluate(double t, const std::vector<double>& y_flat,
+                          std::vector<double>& dydt_flat, int stage) {
+  const StateView<const double> own(layout_, y_flat.data());
+  const StateView<double> own_dydt(layout_, dydt_flat.data());
+  if (exchange_ && !in_step_ && !home_tiles_fresh_)
+    throw std::logic_error("Simulation::evaluate: a run cut among ranks outside a step must "
+                           "first give its particles to their owners (settle_outside_step)");
+  PhaseClock clock;
+  // The points the passes see: this process's particles, or a rank's own particles and
+  // its halo's, computing only its own (their home tiles; the halo's are -1).
+  LocalFluid* local = exchange_ ? &exchange_->gather(own, mass_.data(), home_tile_) : nullptr;
+  local_ = local;
+  const std::size_t n = local ? local->layout.fluid() : layout_.fluid();
+  const StateView<const double> y =
+      local ? StateView<const double>(local->layout, local->state.data()) : own;
+  const StateView<double> dydt =
+      local ? StateView<double>(local->layout, local->derivative.data()) : own_dydt;
+  const double* mass = local ? local->mass.data() : mass_.data();
+  if (local)
+    fields_.resize(n);
+  fields_.update_position(case_.domain, y.r, n);
+  grid_.build({fields_.position[0].data(), fields_.position[1].data()}, n);
+  fields_.update_pressure_and_volume(scheme_, y.rho, mass, n);
+  phases_.grid += clock.lap();
+  OtherPoints& ghost_points = ghost_points_;
+  ghost_points = OtherPoints{};
+  if (ghosts_.size() > 0) {
+    states_.resize(solids_.size());
+    for (std::size_t s = 0; s < solids_.size(); ++s)
+      states_[s] = rigid_state(solids_[s].motion, t);
+    ghosts_.place(solids_, states_, case_.domain);
+    open_.place(t, in_step_ ? step_start_ : t_, ghosts_, ghosts_.fixed_count());
+    if (in_step_ && stage == 3)
+      last_stage_time_ = t;
+    ghost_points.r = {ghosts_.position[0].data(), ghosts_.position[1].data()};
+    ghost_points.normal = {ghosts_.sight[0].data(), ghosts_.sight[1].data()};
+    ghost_points.plane = ghost_sight_planes_.data();
+    ghost_grid_.build(ghost_points.r, ghosts_.size());
+    ghost_points.grid = &ghost_grid_;
+    const std::vector<char>* extend = exchange_ ? &exchange_->ghosts_to_extend(ghosts_) : nullptr;
+    ExtensionCounts counts =
+        extend_to_ghosts(scheme_, viscous_, grid_, y, fields_, ghosts_, extend);
+    if (exchange_)
+      counts = exchange_->share_ghosts(ghosts_, counts);
+    extension_counts_.shepard += counts.shepard;
+    extension_counts_.empty += counts.empty;
+  }
+  phases_.ghosts += clock.lap();
+  compute_density_gradient(scheme_, grid_, y.rho, fields_, ghost_points, ghosts_,
+                           &neighbour_lists_);
+  if (exchange_) { // the halo's, from their owners, for the right-hand side
+    std::vector<double*> shared = {fields_.density_gradient[0].data(),
+                                   fields_.density_gradient[1].data()};
+    if (scheme_.shifting != Shifting::none)
+      shared.insert(shared.end(),
+                    {fields_.shift_velocity[0].data(), fields_.shift_velocity[1].data()});
+    exchange_->share_halo(shared);
+  }
+  phases_.density_gradient += clock.lap();
+  const HomeTiles home = local ? HomeTiles{local->home_tile.data(), &exchange_->tiles()}
+                               : HomeTiles{in_step_ ? home_tile_.data() : nullptr, nullptr};
+  const std::size_t slots = fluid_rhs_slots(solids_.size());
+  const std::vector<double> partials =
+      fluid_rhs_partials(scheme_, grid_, y, mass, fields_, ghost_points, ghosts_, solids_.size(),
+                         dydt, &neighbour_lists_, home);
+  if (local)
+    for (std::size_t k = 0; k < local->own.size(); ++k) {
+      const std::int32_t i = local->own[k];
+      for (int a = 0; a < dim; ++a) {
+        own_dydt.r[a][k] = dydt.r[a][i];
+        own_dydt.u[a][k] = dydt.u[a][i];
+      }
+      own_dydt.rho[k] = dydt.rho[i];
+    }
+  StagePowers powers = stage_powers(sum_tiles(partials, slots), solids_.size(), own_dydt);
+  phases_.rhs += clock.lap();
+  // Every rank of a cut run carries every tracker; each one's velocity is read from the
+  // fluid by the rank that owns its cell.
+  if (layout_.trackers() > 0) {
+    tracker_interpolation_.velocity(
+        scheme_.kernel, grid_, {fields_.position[0].data(), fields_.position[1].data()},
+        {y.u[0], y.u[1]}, fields_.volume.data(), {own.tracker[0], own.tracker[1]},
+        layout_.trackers(), {own_dydt.tracker[0], own_dydt.tracker[1]},
+        exchange_ ? &exchange_->own_cells() : nullptr);
+    if (exchange_)
+      exchange_->share_tracker_velocities({own.tracker[0], own.tracker[1]}, layout_.trackers(),
+                                          {own_dydt.tracker[0], own_dydt.tracker[1]});
+  }
+  phases_.trackers += clock.lap();
+
+  last_powers_ = std::move(powers);
+  const StagePowers& p = last_powers_;
+  ++stages_evaluated_;
+  if (in_step_) {
+    transport_held_.particle_stages += p.transport_held;
+    transport_held_.most_at_a_stage =
+        std::max<long long>(transport_held_.most_at_a_stage, p.transport_held);
+  }
+  // A start from rest has every term near zero at first (4e-11 W/m at the cylinder's
+  // first step), where round-off of sums of far larger pair terms would read as a large
+  // relative residual: the scale is at least a thousandth of rho0 U^3 L.
+  const double scale = std::max(p.scale(), residual_floor_);
+  if (scale > 0.0) {
+    max_identity_residual_ =
+        std::max(max_identity_residual_, std::abs(p.identity_residual()) / scale);
+    max_eq17_residual_ = std::max(max_eq17_residual_, std::abs(p.boundary.eq17_residual()) / scale);
+  }
+  if (stage == 0 && sample_this_step_)
+    sampled_row_ = make_row(t, y_flat, p);
+  if (stage_observer_)
+    stage_observer_(t, p);
+  phases_.ledger += clock.lap();
+  phases_.evaluate += clock.total();
+}
+
+LedgerRow Simulation::make_row(double t, const std::vector<double>& y_flat,
+                               const StagePowers& p) const {
+  const StateView<const double> y(layout_, y_flat.data());
+  LedgerRow row;
+  row.t = t;
+  // Per home tile as a decomposition adds them (the ranks' sum when cut); outside a step
+  // each particle's home tile is that of its cell now (a cut run's home_tiles_now).
+  const std::vector<std::int32_t> tiles_now =
+      exchange_ || in_step_ ? std::vector<std::int32_t>{} : tiles_of_cells_now();
+  const std::int32_t* home = tiles_now.empty() ? home_tile_.data() : tiles_now.data();
+  row.energies = energies_from(sum_tiles(
+      energy_partials(y, mass_.data(), layout_.fluid(), scheme_.eos, scheme_.gravity, home,
+                      exchange_ ? &exchange_->tiles() : nullptr, grid_.tile_count()),
+      3));
+  row.powers = p;
+  row.Q_V = y[Integral::Q_V];
+  row.Q_delta = y[Integral::Q_delta];
+  row.W_bf = y[Integral::W_bf];
+  row.W_s = y[Integral::W_s];
+  row.dW = y[Integral::dW];
+  row.W_shift = y[Integral::W_shift];
+  row.identity_residual = p.identity_residual();
+  // eq. (21): E_M + E_C + Q_V - W_bf + (Q_delta - dW) - W_shift = E_M0 + E_C0, less what
+  // the particles carried in through the open sides.
+  double carried = 0.0;
+  for (const OpenSideTally& side : open_tally_) {
+    row.carried.push_back(side.energy);
+    carried += side.energy;
+  }
+  row.balance_residual = row.energies.E_M() + row.energies.E_C + row.Q_V - row.W_bf +
+                         (row.Q_delta - row.dW) - row.W_shift - carried -
+                         (initial_.E_M() + initial_.E_C);
+  return row;
+}
+
+void Simulation::settle_outside_step() {
+  if (!exchange_ || in_step_ || home_tiles_fresh_)
+    return;
+  exchange_->migrate(layout_, y_, mass_); // the particles keep one process's order (keys)
+  fields_.resize(layout_.fluid());
+  home_tiles_now();
+}
+
+LedgerRow Simulation::current_row() {
+  settle_outside_step();
+  sample_this_step_ = true;
+  evaluate(t_, y_, rk_.spare(y_.size()), 0);
+  sample_this_step_ = false;
+  return sampled_row_;
+}
+
+const OutputFields& Simulation::output_fields() {
+  settle_outside_step();
+  const bool sampled = sample_this_step_;
+  sample_this_step_ = false;
+  std::vector<double>& dydt_flat = rk_.spare(y_.size());
+  evaluate(t_, y_, dydt_flat, 0);
+  sample_this_step_ = sampled;
+  const StateView<const double> points =
+      local_ ? StateView<const double>(local_->layout, local_->state.data()) : state();
+  compute_output_fields(scheme_.kernel, grid_, points, fields_, ghost_points_, ghosts_, output_);
+  if (exchange_) // the halo's vorticity, which its owners computed from all its neighbours
+    exchange_->share_halo({output_.vorticity.data()});
+  const StateView<const double> dydt(layout_, dydt_flat.data());
+  for (int a = 0; a < dim; ++a)
+    tracker_velocity_[a].assign(dydt.tracker[a], dydt.tracker[a] + layout_.trackers());
+  return output_;
+}
+
+Simulation::VelocityNoise Simulation::velocity_noise(double vorticity) {
+  const OutputFields& out = output_fields();
+  // Per tile of each particle's cell now, as current_row sums the energies.
+  const std::vector<std::int32_t> tiles_now =
+      exchange_ ? std::vector<std::int32_t>{} : tiles_of_cells_now();
+  const std::int32_t* home = tiles_now.empty() ? home_tile_.data() : tiles_now.data();
+  const std::vector<double> sums =
+      sum_tiles(particle_partials(layout_.fluid(), home, exchange_ ? &exchange_->tiles() : nullptr,
+                                  grid_.tile_count(), 2,
+                                  [&](std::size_t i, double* partial) {
+                                    const std::size_t k = point_of(i);
+                                    if (std::abs(out.vorticity[k]) < vorticity)
+                                      return;
+                                    partial[0] += out.velocity_noise[k] * out.velocity_noise[k];
+                                    partial[1] += 1.0;
+                                  }),
+                2);
+  VelocityNoise noise;
+  noise.particles = static_cast<std::size_t>(sums[1]);
+  if (noise.particles > 0)
+    noise.rms = std::sqrt(sums[0] / sums[1]);
+  return noise;
+}
+
+SimulationSnapshot Simulation::snapshot() const {
+  SimulationSnapshot s;
+  s.t = t_;
+  s.step = step_;
+  s.state = y_;
+  s.mass = mass_;
+  s.initial = initial_;
+  s.extension_counts = extension_counts_;
+  s.tracker_projections = tracker_projections_;
+  s.transport_held = transport_held_;
+  s.max_identity_residual = max_identity_residual_;
+  s.max_eq17_residual = max_eq17_residual_;
+  s.stages_evaluated = stages_evaluated_;
+  s.outflow_buffer = open_.outflow_state();
+  s.outflow_reference = open_.reference();
+  s.inflow_entered = open_.inflow_entered();
+  s.open_tally = open_tally_;
+  s.trackers_dropped = trackers_dropped_;
+  s.tracker_bands = tracker_bands_;
+  return s;
+}
+
+void Simulation::restore(const SimulationSnapshot& s) {
+  // With open sides the particles and trackers come and go: the snapshot says how many.
+  const std::size_t n = s.mass.size(), fixed = StateLayout::particle_blocks * n + integral_count;
+  const std::size_t m = s.state.size() >= fixed ? (s.state.size() - fixed) / dim : 0;
+  const bool fits = open_.any() ? StateLayout(n, m).size() == s.state.size()
+                                : s.state.size() == y_.size() && n == mass_.size();
+  if (!fits || (!s.tracker_bands.empty() && s.tracker_bands.size() != m) ||
+      (s.tracker_bands.empty() && m != layout_.trackers()) ||
+      s.open_tally.size() != open_tally_.size())
+    throw std::invalid_argument("the snapshot holds " + std::to_string(s.mass.size()) +
+                                " fluid particles and " + std::to_string(s.state.size()) +
+                                " state values, this case " + std::to_string(mass_.size()) +
+                                " and " + std::to_string(y_.size()));
+  open_.restore(s.outflow_buffer, s.outflow_reference, s.inflow_entered);
+  open_tally_ = s.open_tally;
+  trackers_dropped_ = s.trackers_dropped;
+  if (!s.tracker_bands.empty())
+    tracker_bands_ = s.tracker_bands;
+  layout_ = StateLayout(n, m);
+  fields_.resize(n);
+  resize_open_ghosts();
+  t_ = s.t;
+  step_ = s.step;
+  y_ = s.state;
+  mass_ = s.mass;
+  initial_ = s.initial;
+  extension_counts_ = s.extension_counts;
+  tracker_projections_ = s.tracker_projections;
+  transport_held_ = s.transport_held;
+  max_identity_residual_ = s.max_identity_residual;
+  max_eq17_residual_ = s.max_eq17_residual;
+  stages_evaluated_ = s.stages_evaluated;
+  // A cut run's restored particles may lie outside its tiles (its own snapshot, taken
+  // after they moved): an evaluation outside a step gives them to their owners first.
+  home_tiles_fresh_ = false;
+}
+
+StagePowers Simulation::derivative(std::vector<double>& dydt) {
+  settle_outside_step();
+  dydt.resize(y_.size());
+  evaluate(t_, y_, dydt, 0);
+  return last_powers_;
+}
+
+std::vector<std::string> Simulation::solid_names() const {
+  std::vector<std::string> names;
+  for (const Solid& s : solids_)
+    names.push_back(s.name);
+  return names;
+}
+
+std::vector<RigidState> Simulation::solid_states() const {
+  std::vector<RigidState> states;
+  for (const Solid& s : solids_)
+    states.push_back(rigid_state(s.motion, t_));
+  return states;
+}
+
+Simulation::Penetration Simulation::particles_inside_bodies(double grazing_depth) const {
+  const StateView<const double> y = state();
+  const std::vector<RigidState> states = solid_states();
+  Penetration inside;
+  for (std::size_t s = 0; s < solids_.size(); ++s) {
+    const Solid& solid = solids_[s];
+    if (solid.is_walls())
+      continue;
+    const BodyInterior interior(solid, states[s], case_.domain);
+    for (std::size_t i = 0; i < layout_.fluid(); ++i)
+      if (const std::optional<Vec> x = interior.contains(Vec(y.r[0][i], y.r[1][i]))) {
+        ++inside.count;
+        const double depth = distance_to_outline(solid, states[s], *x);
+        ++(depth > grazing_depth ? inside.entered : inside.grazing);
+        if (depth > inside.max_depth) {
+          inside.max_depth = depth;
+          inside.deepest = *x;
+          inside.solid = s;
+        }
+      }
+  }
+  return inside;
+}
+
+std::size_t Simulation::memory_bytes() const {
+  auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+  std::size_t total = bytes(y_) + bytes(mass_) + bytes(home_tile_) + rk_.memory_bytes();
+  total += bytes(fields_.pressure) + bytes(fields_.volume);
+  for (int a = 0; a < dim; ++a)
+    total += bytes(fields_.position[a]) + bytes(fields_.density_gradient[a]) +
+             bytes(fields_.shift_velocity[a]);
+  return total + grid_.memory_bytes() + tracker_interpolation_.memory_bytes() +
+         neighbour_lists_.memory_bytes();
+}
+
+std::size_t Simulation::pair_count() {
+  refuse_cut("pair_count");
+  const std::size_t n = layout_.fluid();
+  const StateView<const double> y(layout_, y_.data());
+  fields_.update_position(case_.domain, y.r, n);
+  const PerAxis<const double*> r{fields_.position[0].data(), fields_.position[1].data()};
+  grid_.build(r, n);
+  std::size_t pairs = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    grid_.for_each_neighbour(Vec(r[0][i], r[1][i]), r,
+                             [&](std::int32_t, const Vec&, double) { ++pairs; });
+  return pairs;
+}
+
+void Simulation::sort_by_cell() {
+  if (exchange_) {
+    exchange_->migrate(layout_, y_, mass_);
+    fields_.resize(layout_.fluid());
+  }
+  const std::size_t n = layout_.fluid();
+  const StateView<const double> y(layout_, y_.data());
+  fields_.update_position(case_.domain, y.r, n);
+  grid_.build({fields_.position[0].data(), fields_.position[1].data()}, n);
+  const std::vector<std::int32_t>& order = grid_.sorted();
+  std::vector<double>& sorted = rk_.spare(y_.size());
+  const double* src = y_.data();
+  double* dst = sorted.data();
+  for (int b = 0; b < StateLayout::particle_blocks; ++b) {
+    const std::size_t off = b * n;
+    parallel_for(static_cast<std::ptrdiff_t>(n),
+                 [=, &order](std::ptrdiff_t k) { dst[off + k] = src[off + order[k]]; });
+  }
+  for (std::size_t k = StateLayout::particle_blocks * n; k < y_.size(); ++k)
+    sorted[k] = y_[k];
+  y_.swap(sorted);
+  // The masses reordered through the unsorted state, which `sorted` now holds and
+  // nothing reads again, rather than through an array of their own (8 bytes a particle).
+  double* mass_sorted = sorted.data();
+  home_tile_.resize(n);
+  const PerAxis<const double*> x{fields_.position[0].data(), fields_.position[1].data()};
+  for (std::size_t k = 0; k < n; ++k) {
+    mass_sorted[k] = mass_[order[k]];
+    home_tile_[k] = grid_.tile_of(grid_.cell_of(Vec(x[0][order[k]], x[1][order[k]])));
+  }
+  std::copy_n(mass_sorted, n, mass_.data());
+  if (exchange_)
+    exchange_->sorted(grid_);
+}
+
+void Simulation::step(bool sample_ledger) {
+  PhaseClock clock;
+  const double evaluated = phases_.evaluate;
+  sort_by_cell();
+  phases_.sort += clock.lap();
+  sample_this_step_ = sample_ledger;
+  in_step_ = true;
+  step_start_ = t_;
+  const double dt = time_step_.dt;
+  rk_.step(t_, dt, y_,
+           [this](double t, const std::vector<double>& y, std::vector<double>& dydt, int s) {
+             evaluate(t, y, dydt, s);
+           });
+  in_step_ = false;
+  home_tiles_fresh_ = false;
+  sample_this_step_ = false;
+  ++step_;
+  t_ = step_ * dt; // no drift of the stage times over long runs
+  // The Runge-Kutta combinations of the stages: what rk_.step did besides evaluating.
+  phases_.update += clock.lap() - (phases_.evaluate - evaluated);
+  check_finite();
+  if (open_.any())
+    cross_open_sides();
+  if (layout_.trackers() > 0) {
+    StateView<double> y(layout_, y_.data());
+    tracker_projections_ += static_cast<long>(keep_trackers_in_fluid(
+        case_.domain, solids_, solid_states(), {y.tracker[0], y.tracker[1]}, layout_.trackers()));
+  }
+  phases_.checks += clock.lap();
+}
+
+std::vector<std::string> Simulation::open_side_names() const {
+  std::vector<std::string> names;
+  for (const std::int32_t s : open_solids_)
+    names.push_back(solids_[static_cast<std::size_t>(s)].name);
+  return names;
+}
+
+void Simulation::resize_open_ghosts() {
+  if (!open_.any())
+    return;
+  ghosts_.resize_open(open_.count());
+  ghost_sight_planes_.resize(fixed_sight_planes_);
+  ghost_sight_planes_.resize(ghosts_.size(), std::numeric_limits<double>::lowest());
+}
+
+std::vector<double> Simulation::outflow_strip_sums() const {
+  const StateView<const double> y = state();
+  const Vec e = open_.outward();
+  const std::vector<double> partials = particle_partials(
+      layout_.fluid(), home_tile_.data(), exchange_ ? &exchange_->tiles() : nullptr,
+      grid_.tile_count(), open_.strip_slots(), [&](std::size_t i, double* partial) {
+        const long row = open_.strip_row(Vec(y.r[0][i], y.r[1][i]));
+        if (row < 0)
+          return;
+        partial[2 * row] += y.u[0][i] * e[0] + y.u[1][i] * e[1];
+        partial[2 * row + 1] += 1.0;
+      });
+  return sum_tiles(partials, open_.strip_slots());
+}
+
+namespace {
+
+// E_K + E_P + E_C of one particle, as energy_partials adds them.
+double particle_energy(const Vec& r, const Vec& u, double rho, double m,
+                       const LinearEquationOfState& eos, const Vec& g) {
+  double u2 = 0.0, gr = 0.0;
+  for (int a = 0; a < dim; ++a) {
+    u2 += u[a] * u[a];
+    gr += g[a] * r[a];
+  }
+  return 0.5 * m * u2 - m * gr + m * eos.elastic_energy(rho);
+}
+
+} // namespace
+
+void Simulation::cross_open_sides() {
+  const std::size_t first = ghosts_.fixed_count();
+  const double t = last_stage_time_;
+  if (exchange_)
+    exchange_->share_buffer_ghosts(ghosts_, first);
+  if (open_.strip_slots() > 0)
+    open_.update_reference(outflow_strip_sums(), time_step_.dt);
+  // Every rank has every arrival, in one order; it keeps those in its cells.
+  const FluidParticles arrivals = open_.take_arrivals(t, ghosts_, first);
+  open_.advance_outflow(step_start_, t, ghosts_, first);
+  const auto tally = [&](int side) -> OpenSideTally& {
+    return open_tally_[side == 0 || !case_.open.inflow ? 0 : 1];
+  };
+  // The own fluid beyond an open side leaves: side, r, u, rho, m a row.
+  constexpr std::size_t width = 3 + 2 * dim;
+  const std::size_t n = layout_.fluid();
+  const StateView<const double> y = state();
+  std::vector<char> dropped(n, 0);
+  std::vector<double> rows;
+  std::vector<std::int32_t> leaving;
+  for (std::size_t i = 0; i < n; ++i) {
+    const int side = open_.beyond(Vec(y.r[0][i], y.r[1][i]));
+    if (side < 0)
+      continue;
+    dropped[i] = 1;
+    leaving.push_back(static_cast<std::int32_t>(i));
+    rows.insert(rows.end(), {static_cast<double>(side), y.r[0][i], y.r[1][i], y.u[0][i], y.u[1][i],
+                             y.rho[i], mass_[i]});
+  }
+  if (exchange_)
+    rows = exchange_->rows_in_one_order(rows, width, leaving);
+  FluidParticles out; // through the outflow, into its buffer
+  for (std::size_t k = 0; k < rows.size(); k += width) {
+    const double* row = rows.data() + k;
+    const int side = static_cast<int>(row[0]);
+    const Vec r(row[1], row[2]), u(row[3], row[4]);
+    OpenSideTally& t_side = tally(side);
+    ++t_side.left;
+    t_side.energy -= particle_energy(r, u, row[5], row[6], scheme_.eos, scheme_.gravity);
+    if (side == 1)
+      out.push_back(r, u, row[5], row[6]);
+  }
+  open_.add_to_outflow(out);
+  FluidParticles mine;
+  std::vector<std::uint64_t> numbers;
+  for (std::size_t k = 0; k < arrivals.size(); ++k) {
+    const Vec r(arrivals.r[0][k], arrivals.r[1][k]), u(arrivals.u[0][k], arrivals.u[1][k]);
+    OpenSideTally& t_side = tally(0);
+    ++t_side.entered;
+    t_side.energy +=
+        particle_energy(r, u, arrivals.rho[k], arrivals.mass[k], scheme_.eos, scheme_.gravity);
+    if (reads_at(r)) {
+      mine.push_back(r, u, arrivals.rho[k], arrivals.mass[k]);
+      numbers.push_back(k);
+    }
+  }
+  // Trackers beyond an open side are dropped (every rank carries all of them).
+  std::vector<char> trackers_gone(layout_.trackers(), 0);
+  for (std::size_t k = 0; k < layout_.trackers(); ++k)
+    if (open_.beyond(Vec(y.tracker[0][k], y.tracker[1][k])) >= 0) {
+      trackers_gone[k] = 1;
+      ++trackers_dropped_;
+    }
+  rebuild_state(dropped, mine, trackers_gone);
+  if (exchange_)
+    exchange_->particles_replaced(dropped, numbers);
+  resize_open_ghosts();
+}
+
+void Simulation::rebuild_state(const std::vector<char>& dropped, const FluidParticles& added,
+                               const std::vector<char>& trackers_dropped) {
+  const std::size_t n = layout_.fluid(), m = layout_.trackers();
+  const std::size_t gone = static_cast<std::size_t>(std::count(dropped.begin(), dropped.end(), 1));
+  const std::size_t trackers_gone =
+      static_cast<std::size_t>(std::count(trackers_dropped.begin(), trackers_dropped.end(), 1));
+  if (gone == 0 && added.size() == 0 && trackers_gone == 0)
+    return;
+  const StateLayout next(n - gone + added.size(), m - trackers_gone);
+  std::vector<double> z(next.size(), 0.0);
+  std::vector<double> next_mass(next.fluid());
+  const StateView<const double> y = state();
+  const StateView<double> w(next, z.data());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (dropped[i])
+      continue;
+    for (int a = 0; a < dim; ++a) {
+      w.r[a][k] = y.r[a][i];
+      w.u[a][k] = y.u[a][i];
+    }
+    w.rho[k] = y.rho[i];
+    next_mass[k] = mass_[i];
+    ++k;
+  }
+  for (std::size_t i = 0; i < added.size(); ++i, ++k) {
+    for (int a = 0; a < dim; ++a) {
+      w.r[a][k] = added.r[a][i];
+      w.u[a][k] = added.u[a][i];
+    }
+    w.rho[k] = added.rho[i];
+    next_mass[k] = added.mass[i];
+  }
+  for (int q = 0; q < integral_count; ++q)
+    w.integral[q] = y.integral[q];
+  std::vector<int> bands;
+  for (std::size_t j = 0, kept = 0; j < m; ++j) {
+    if (trackers_dropped[j])
+      continue;
+    for (int a = 0; a < dim; ++a)
+      w.tracker[a][kept] = y.tracker[a][j];
+    bands.push_back(tracker_bands_[j]);
+    ++kept;
+  }
+  tracker_bands_.swap(bands);
+  layout_ = next;
+  y_.swap(z);
+  mass_.swap(next_mass);
+  fields_.resize(next.fluid());
+}
+
+bool Simulation::reads_at(const Vec& x) const {
+  return !exchange_ || exchange_->own_cells()[static_cast<std::size_t>(grid_.cell_of(
+                           Vec(case_.domain.wrap(0, x[0]), case_.domain.wrap(1, x[1]))))];
+}
+
+std::vector<double> Simulation::sum_tiles(const std::vector<double>& partials,
+                                          std::size_t slots) const {
+  return exchange_ ? exchange_->sum(partials, slots) : sum_in_order(partials, slots);
+}
+
+void Simulation::refuse_cut(const char* what) const {
+  if (exchange_)
+    throw std::logic_error(std::string("Simulation::") + what +
+                           " reads the fluid of one process; a run cut among ranks has none yet");
+}
+
+void Simulation::check_finite() const {
+  const std::size_t n = layout_.fluid();
+  const StateView<const double> y(layout_, y_.data());
+  std::string diverged;
+  for (std::size_t i = 0; i < n && diverged.empty(); ++i) {
+    bool ok = y.rho[i] > 0.0 && std::isfinite(y.rho[i]);
+    for (int a = 0; a < dim; ++a)
+      ok = ok && std::isfinite(y.r[a][i]) && std::isfinite(y.u[a][i]);
+    if (!ok) {
+      std::ostringstream msg;
+      msg << "the run diverged at t = " << t_ << " (step " << step_ << "): fluid particle " << i
+          << (exchange_ ? " of its rank" : "") << " at (" << y.r[0][i] << ", " << y.r[1][i]
+          << ") has rho = " << y.rho[i] << ", u = (" << y.u[0][i] << ", " << y.u[1][i] << ")";
+      diverged = msg.str();
+    }
+  }
+  // Every rank of a cut run stops at the same step, with the first rank's message.
+  if (exchange_)
+    diverged = exchange_->first_divergence(diverged);
+  if (!diverged.empty())
+    throw Divergence(diverged);
+}
+
+} // namespace dsph
