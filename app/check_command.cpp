@@ -2,12 +2,8 @@
 // would hold and cost.
 #include "commands.hpp"
 #include "flow_defaults.hpp"
-#include "readings/probes.hpp"
 
-#include "bodies/body_clearance.hpp"
-#include "fluid/initial_conditions.hpp"
 #include "geometry/case_scene.hpp"
-#include "geometry/scene.hpp"
 #include "io/case_file.hpp"
 #include "io/vtk_series.hpp"
 #include "neighbours/instruction_set.hpp"
@@ -29,23 +25,17 @@ constexpr double reference_updates_per_s = 2.0e6;
 } // namespace
 
 int check_command(const Options& options) {
-  io::LoadedCase loaded = io::load_case(*options.case_path, options.overrides);
-  resolve_flow_defaults(loaded);
+  const io::LoadedCase loaded = load_run_case(*options.case_path, options.overrides);
   const Case& c = loaded.data;
-  const geometry::Scene scene = geometry::build_scene(c);
-  const TimeStep ts = choose_time_step(c);
-  std::vector<Solid> solids = geometry::make_solids(c, scene);
-  check_motion_clearance(solids, c.domain, kernel_clearance(c), ts.dt, ts.steps);
-  check_probes(c, solids);
-  std::size_t ghosts = 0;
-  for (const geometry::Solid& s : scene.solids)
-    ghosts += s.ghost_count();
-  const double particles = static_cast<double>(scene.fluid.size() + ghosts);
+  geometry::RunStart start = geometry::prepare_run(c);
+  const TimeStep& ts = start.steps;
+  const std::size_t ghosts = start.ghost_count();
+  const double particles = static_cast<double>(start.fluid.size() + ghosts);
   const double updates = 4.0 * particles * static_cast<double>(ts.steps);
   const InstructionSet pair_loops = pair_loop_instruction_set(); // DELTASPH_ISA checked
   std::printf("case %s (%s): valid\n", c.name.c_str(), loaded.source.c_str());
-  std::printf("  particles: %zu fluid, %zu ghost\n", scene.fluid.size(), ghosts);
-  for (const geometry::Solid& s : scene.solids)
+  std::printf("  particles: %zu fluid, %zu ghost\n", start.fluid.size(), ghosts);
+  for (const geometry::Solid& s : start.scene.solids)
     std::printf("  solid %-12s %6zu body nodes, %7zu ghosts\n", s.name.c_str(),
                 s.node_position.size(), s.ghost_count());
   std::printf("  dx = %.6g m, h = %.6g m, D/dx = %.4g\n", c.resolution.dx, c.h(),
@@ -90,8 +80,8 @@ int check_command(const Options& options) {
     std::printf(")\n");
   }
   if (c.trackers.enabled())
-    std::printf("  trackers: %zu (spacing %.4g m, %d bands)\n", seed_trackers(c, solids).size(),
-                c.trackers.spacing, c.trackers.bands);
+    std::printf("  trackers: %zu (spacing %.4g m, %d bands)\n",
+                seed_trackers(c, start.solids).size(), c.trackers.spacing, c.trackers.bands);
   if (!c.probes.empty()) {
     std::size_t points = 0;
     for (const Case::Probe& p : c.probes)
@@ -105,7 +95,7 @@ int check_command(const Options& options) {
     // The initial scene for ParaView: fluid, ghosts with their mirror nodes, body nodes.
     const std::filesystem::path out = *options.out_dir;
     std::filesystem::create_directories(out);
-    Simulation sim(c, initial_particles(c, scene.fluid), std::move(solids));
+    Simulation sim(c, std::move(start.fluid), std::move(start.solids));
     io::VtkSeries(out, "particles").write(particle_frame(sim));
     if (!c.bodies.empty())
       io::VtkSeries(out, "body").write(outline_frame(sim));

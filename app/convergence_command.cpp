@@ -2,6 +2,7 @@
 // and the observed convergence of the extra power terms of eq. (18) and of the bodies'
 // force coefficients (force_convergence.hpp).
 #include "commands.hpp"
+#include "decomposition/mpi_session.hpp"
 #include "flow_defaults.hpp"
 #include "force_convergence.hpp"
 #include "run_simulation.hpp"
@@ -77,12 +78,8 @@ int convergence_command(const Options& options) {
   // Every resolution's case read before anything is written: a bad key or value stops the
   // study with nothing on disk.
   std::vector<io::LoadedCase> cases;
-  for (const double resolution : options.resolutions) {
-    std::vector<std::string> overrides = options.overrides;
-    overrides.push_back("resolution.D_over_dx=" + std::to_string(resolution));
-    cases.push_back(io::load_case(*options.case_path, overrides));
-    resolve_flow_defaults(cases.back());
-  }
+  for (const double resolution : options.resolutions)
+    cases.push_back(load_run_case(*options.case_path, options.overrides, resolution));
   std::filesystem::create_directories(out);
   std::vector<ExtraTerms> measured;
   std::vector<ForceMeans> forces;
@@ -97,11 +94,11 @@ int convergence_command(const Options& options) {
     if (options.reuse)
       ledger = finished_run(out / name, loaded.resolved_toml);
     if (ledger) {
-      if (first_rank())
+      if (decomposition::first_rank())
         std::fprintf(stderr, "deltasph convergence: D/dx = %g: reusing the finished run in %s\n",
                      resolution, (out / name).string().c_str());
     } else {
-      if (first_rank())
+      if (decomposition::first_rank())
         std::fprintf(stderr, "deltasph convergence: D/dx = %g\n", resolution);
       RunOutcome run = run_case(loaded, out / name);
       if (run.status != 0)
@@ -109,12 +106,12 @@ int convergence_command(const Options& options) {
       ledger = std::move(run.ledger);
     }
     measured.push_back(measure(*ledger));
-    if (!loaded.data.bodies.empty() && first_rank())
+    if (!loaded.data.bodies.empty() && decomposition::first_rank())
       forces.push_back(window_means(loaded.data, resolution, out / name));
     runs.push_back({resolution, *ledger});
     plotted = loaded.data;
   }
-  if (!first_rank()) // the runs were cut among the ranks; the first writes the table
+  if (!decomposition::first_rank()) // the runs were cut among the ranks; the first writes the table
     return 0;
   const char* terms[4] = {"dP_V", "dP_P", "dP_C", "dP_P+dP_C"};
   std::vector<std::string> columns = {"D_over_dx"};

@@ -1,4 +1,5 @@
-// The background pressure of a case that names none, from its bodies and their motions.
+// A case as a run reads it; the background pressure of a case that names none, from its
+// bodies and their motions.
 #include "flow_defaults.hpp"
 
 #include "fluid/background_pressure.hpp"
@@ -25,6 +26,15 @@ void resolve_flow_defaults(io::LoadedCase& loaded) {
   const TimeStep ts = choose_time_step(c);
   const BackgroundPressure p = default_background_pressure(c, bodies, ts.dt, ts.steps);
   io::set_default_background_pressure(loaded, p.value, p.why);
+}
+
+io::LoadedCase load_run_case(const std::filesystem::path& path,
+                             const std::vector<std::string>& overrides,
+                             std::optional<double> D_over_dx) {
+  io::LoadedCase loaded =
+      D_over_dx ? io::load_case(path, overrides, *D_over_dx) : io::load_case(path, overrides);
+  resolve_flow_defaults(loaded);
+  return loaded;
 }
 
 } // namespace dsph::app

@@ -1,55 +1,18 @@
-// A run in one process, or cut among MPI ranks.
+// A run in one process, or cut among the job's ranks.
 #include "run_simulation.hpp"
 
 #include "output_frames.hpp"
 
-#if DELTASPH_MPI
 #include "decomposition/distributed_fluid.hpp"
 #include "decomposition/gathered_snapshot.hpp"
 #include "decomposition/mpi_session.hpp"
 #include "decomposition/row_exchange.hpp"
-#endif
 
 #include <algorithm>
-#include <cstdlib>
-#include <optional>
 #include <stdexcept>
 #include <string>
 
 namespace dsph::app {
-
-#if DELTASPH_MPI
-
-namespace {
-std::optional<decomposition::MpiSession> session;
-}
-
-Ranks::Ranks(int& argc, char**& argv) {
-  if (std::getenv("OMPI_COMM_WORLD_SIZE"))
-    session.emplace(argc, argv);
-}
-
-Ranks::~Ranks() {
-  session.reset();
-}
-
-int rank_count() {
-  return session ? decomposition::world_size() : 1;
-}
-
-bool first_rank() {
-  return !session || decomposition::world_rank() == 0;
-}
-
-int rank_index() {
-  return session ? decomposition::world_rank() : 0;
-}
-
-void abort_ranks(int status) {
-  if (session && decomposition::world_size() > 1)
-    decomposition::abort_all(status);
-  std::exit(status);
-}
 
 RunSimulation::RunSimulation(const Case& c, FluidParticles all, const std::vector<Solid>& solids,
                              const SimulationSnapshot* restart) {
@@ -58,7 +21,7 @@ RunSimulation::RunSimulation(const Case& c, FluidParticles all, const std::vecto
     throw std::invalid_argument("the snapshot holds " + std::to_string(restart->mass.size()) +
                                 " fluid particles, this case " + std::to_string(all.size()));
   fluid_count_ = all.size();
-  if (rank_count() == 1) {
+  if (decomposition::world_size() == 1) {
     stepper_ = std::make_unique<Simulation>(c, std::move(all), solids);
     if (restart)
       stepper_->restore(*restart);
@@ -77,7 +40,7 @@ RunSimulation::~RunSimulation() = default;
 
 io::ParticleFrame RunSimulation::frame_part() {
   // The ghosts go with the first rank's part.
-  return app::particle_frame(*stepper_, !cut_ || first_rank());
+  return app::particle_frame(*stepper_, !cut_ || decomposition::first_rank());
 }
 
 void RunSimulation::wait_for_ranks() const {
@@ -97,7 +60,7 @@ Simulation::Penetration RunSimulation::particles_inside_bodies(double grazing_de
   if (!cut_)
     return mine;
   constexpr std::size_t width = 7;
-  std::vector<std::vector<double>> outgoing(static_cast<std::size_t>(rank_count()));
+  std::vector<std::vector<double>> outgoing(static_cast<std::size_t>(decomposition::world_size()));
   outgoing[0] = {static_cast<double>(mine.count),
                  static_cast<double>(mine.grazing),
                  static_cast<double>(mine.entered),
@@ -106,7 +69,7 @@ Simulation::Penetration RunSimulation::particles_inside_bodies(double grazing_de
                  mine.deepest[1],
                  static_cast<double>(mine.solid)};
   const std::vector<double> rows = decomposition::exchange_rows(outgoing, width);
-  if (!first_rank())
+  if (!decomposition::first_rank())
     return mine;
   Simulation::Penetration all; // the deepest of the lowest rank where depths tie
   for (std::size_t k = 0; k < rows.size(); k += width) {
@@ -129,7 +92,7 @@ int RunSimulation::agreed_signal(int mine) const {
 double RunSimulation::stage_time_imbalance() const {
   if (!cut_)
     return 1.0;
-  std::vector<std::vector<double>> outgoing(static_cast<std::size_t>(rank_count()));
+  std::vector<std::vector<double>> outgoing(static_cast<std::size_t>(decomposition::world_size()));
   // What the rank's own cut cost: its stages less their exchanges, where it waits for the
   // slowest.
   outgoing[0] = {stepper_->phase_times().evaluate - cut_->exchange_s()};
@@ -147,52 +110,5 @@ double RunSimulation::stage_time_imbalance() const {
 long RunSimulation::repartitions() const {
   return cut_ ? cut_->repartitions() : 0;
 }
-
-#else // one process only
-
-Ranks::Ranks(int&, char**&) {}
-Ranks::~Ranks() = default;
-int rank_count() {
-  return 1;
-}
-bool first_rank() {
-  return true;
-}
-int rank_index() {
-  return 0;
-}
-void abort_ranks(int status) {
-  std::exit(status);
-}
-
-RunSimulation::RunSimulation(const Case& c, FluidParticles all, const std::vector<Solid>& solids,
-                             const SimulationSnapshot* restart)
-    : fluid_count_(all.size()) {
-  stepper_ = std::make_unique<Simulation>(c, std::move(all), solids);
-  if (restart)
-    stepper_->restore(*restart);
-}
-RunSimulation::~RunSimulation() = default;
-io::ParticleFrame RunSimulation::frame_part() {
-  return app::particle_frame(*stepper_);
-}
-void RunSimulation::wait_for_ranks() const {}
-SimulationSnapshot RunSimulation::snapshot() const {
-  return stepper_->snapshot();
-}
-Simulation::Penetration RunSimulation::particles_inside_bodies(double grazing_depth) const {
-  return stepper_->particles_inside_bodies(grazing_depth);
-}
-int RunSimulation::agreed_signal(int mine) const {
-  return mine;
-}
-double RunSimulation::stage_time_imbalance() const {
-  return 1.0;
-}
-long RunSimulation::repartitions() const {
-  return 0;
-}
-
-#endif
 
 } // namespace dsph::app

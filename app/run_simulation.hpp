@@ -22,24 +22,6 @@ class DistributedFluid;
 
 namespace dsph::app {
 
-// MPI for the life of the process when it was started by mpirun (OpenMPI sets
-// OMPI_COMM_WORLD_SIZE); nothing otherwise, and in a build without MPI.
-class Ranks {
-public:
-  Ranks(int& argc, char**& argv);
-  ~Ranks();
-  Ranks(const Ranks&) = delete;
-  Ranks& operator=(const Ranks&) = delete;
-};
-// The job's ranks (1 without mpirun) and whether this process is the first, the one
-// that writes and prints.
-int rank_count();
-bool first_rank();
-int rank_index(); // 0 for the first rank and for one process
-// Ends every rank of the job with this status (an error that only some ranks met: the
-// others would wait for them in the next exchange). In one process, std::exit.
-[[noreturn]] void abort_ranks(int status);
-
 class RunSimulation {
 public:
   // all: the case's fluid particles in one process's order; restart: a one-process

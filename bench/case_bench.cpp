@@ -1,16 +1,15 @@
 #include "case_bench.hpp"
 
+#include "app/flow_defaults.hpp"
 #include "fluid/initial_conditions.hpp"
 #include "geometry/case_scene.hpp"
 #include "io/case_file.hpp"
 #include "neighbours/parallel.hpp"
 #include "stepper/simulation.hpp"
 
-#if DELTASPH_MPI
 #include "decomposition/distributed_fluid.hpp"
 #include "decomposition/mpi_session.hpp"
 #include "decomposition/row_exchange.hpp"
-#endif
 
 #include <algorithm>
 #include <chrono>
@@ -35,14 +34,13 @@ double peak_resident_bytes() {
 
 } // namespace
 
-#if DELTASPH_MPI
 // Under mpirun: the same steps cut among the ranks, one JSON line from rank 0 with the
 // whole run's figures and each rank's.
-void bench_ranks(const Case& c, const geometry::Scene& scene, int threads, int steps) {
+void bench_ranks(const Case& c, const geometry::RunStart& run_start, int threads, int steps) {
   using namespace decomposition;
-  const FluidParticles all = initial_particles(c, scene.fluid);
+  const FluidParticles& all = run_start.fluid;
   auto cut = std::make_shared<DistributedFluid>(c, all);
-  Simulation sim(c, cut->own_particles(), geometry::make_solids(c, scene), cut);
+  Simulation sim(c, cut->own_particles(), run_start.solids, cut);
   sim.step(true);
   sim.reset_phase_times();
   const double exchanged = cut->exchange_s();
@@ -102,7 +100,6 @@ void bench_ranks(const Case& c, const geometry::Scene& scene, int threads, int s
               per_rank.c_str());
   std::fflush(stdout);
 }
-#endif
 
 void bench_case(const std::string& case_path, const std::vector<std::string>& settings,
                 long particles, int threads, int steps) {
@@ -111,18 +108,12 @@ void bench_case(const std::string& case_path, const std::vector<std::string>& se
   const Case& p = probe.data;
   const double area = p.domain.length(0) * p.domain.length(1);
   const double dx = std::sqrt(area / static_cast<double>(particles));
-  std::vector<std::string> resolved = settings;
-  resolved.push_back("resolution.D_over_dx=" + std::to_string(p.reference.L / dx));
-  const io::LoadedCase loaded = io::load_case(case_path, resolved);
+  const io::LoadedCase loaded = app::load_run_case(case_path, settings, p.reference.L / dx);
   const Case& c = loaded.data;
-  geometry::Scene scene = geometry::build_scene(c);
-#if DELTASPH_MPI
-  if (decomposition::mpi_started() && decomposition::world_size() > 1)
-    return bench_ranks(c, scene, threads, steps);
-#endif
-  FluidParticles fluid = initial_particles(c, scene.fluid);
-  std::vector<Vec>().swap(scene.fluid); // as `deltasph run`: not held through the run
-  Simulation sim(c, std::move(fluid), geometry::make_solids(c, scene));
+  geometry::RunStart run_start = geometry::prepare_run(c); // as `deltasph run` sets it up
+  if (decomposition::world_size() > 1)
+    return bench_ranks(c, run_start, threads, steps);
+  Simulation sim(c, std::move(run_start.fluid), std::move(run_start.solids));
   sim.step(true); // warm up: first-touch allocation
   sim.reset_phase_times();
   const auto start = std::chrono::steady_clock::now();

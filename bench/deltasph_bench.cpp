@@ -2,9 +2,7 @@
 // with --case the whole step of a case, and prints one JSON line per thread count. It
 // asserts nothing.
 #include "case_bench.hpp"
-#if DELTASPH_MPI
 #include "decomposition/mpi_session.hpp"
-#endif
 #include "fluid/initial_conditions.hpp"
 #include "neighbours/parallel.hpp"
 #include "stepper/simulation.hpp"
@@ -14,7 +12,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -69,12 +66,8 @@ void bench_lattice(long particles, int threads, int repeat) {
 } // namespace
 
 int main(int argc, char** argv) {
-#if DELTASPH_MPI
-  // Under mpirun (OpenMPI sets OMPI_COMM_WORLD_SIZE), --case steps are cut among the ranks.
-  std::optional<dsph::decomposition::MpiSession> mpi;
-  if (std::getenv("OMPI_COMM_WORLD_SIZE"))
-    mpi.emplace(argc, argv);
-#endif
+  // Under mpirun, --case steps are cut among the ranks.
+  const dsph::decomposition::MpiSession mpi(argc, argv);
   long particles = 100000;
   int threads = 0;
   int repeat = 0;

@@ -1,11 +1,29 @@
-// MPI's start and end, and the few collectives on plain counts.
+// MPI's start and end and the collectives of the decomposition layer: the only file that
+// calls MPI, and the only one that asks whether the build has it (DELTASPH_MPI, set by
+// decomposition/CMakeLists.txt). Without MPI, the same functions for a job of one process.
 #include "mpi_session.hpp"
 
+#if DELTASPH_MPI
 #include <mpi.h>
+#endif
 
+#include <algorithm>
 #include <cstdlib>
 
 namespace dsph::decomposition {
+
+#if DELTASPH_MPI
+
+namespace {
+bool started() {
+  int flag = 0;
+  MPI_Initialized(&flag);
+  if (!flag)
+    return false;
+  MPI_Finalized(&flag);
+  return !flag;
+}
+} // namespace
 
 MpiSession::MpiSession(int& argc, char**& argv) {
   int provided = 0;
@@ -16,21 +34,21 @@ MpiSession::~MpiSession() {
   MPI_Finalize();
 }
 
-bool mpi_started() {
-  int started = 0;
-  MPI_Initialized(&started);
-  return started != 0;
+bool built_with_mpi() {
+  return true;
 }
 
 int world_rank() {
   int rank = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (started())
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   return rank;
 }
 
 int world_size() {
   int size = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  if (started())
+    MPI_Comm_size(MPI_COMM_WORLD, &size);
   return size;
 }
 
@@ -57,7 +75,7 @@ void broadcast_from_first(std::vector<double>& values) {
   long size = static_cast<long>(values.size());
   MPI_Bcast(&size, 1, MPI_LONG, 0, MPI_COMM_WORLD);
   values.resize(static_cast<std::size_t>(size));
-  MPI_Bcast(values.data(), static_cast<int>(size), MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  broadcast_from_first(values.data(), static_cast<int>(size));
 }
 
 std::string first_message(const std::string& mine) {
@@ -76,8 +94,97 @@ std::string first_message(const std::string& mine) {
 }
 
 void abort_all(int status) {
-  MPI_Abort(MPI_COMM_WORLD, status);
-  std::abort(); // not reached
+  if (started() && world_size() > 1)
+    MPI_Abort(MPI_COMM_WORLD, status);
+  std::exit(status);
 }
+
+std::vector<int> all_to_all_counts(const std::vector<int>& send) {
+  std::vector<int> received(send.size());
+  MPI_Alltoall(send.data(), 1, MPI_INT, received.data(), 1, MPI_INT, MPI_COMM_WORLD);
+  return received;
+}
+
+void all_to_all_values(const double* send, const std::vector<int>& send_count,
+                       const std::vector<int>& send_offset, double* received,
+                       const std::vector<int>& receive_count,
+                       const std::vector<int>& receive_offset) {
+  MPI_Alltoallv(send, send_count.data(), send_offset.data(), MPI_DOUBLE, received,
+                receive_count.data(), receive_offset.data(), MPI_DOUBLE, MPI_COMM_WORLD);
+}
+
+std::vector<int> gather_counts_to_first(int mine) {
+  std::vector<int> counts(world_rank() == 0 ? static_cast<std::size_t>(world_size()) : 0);
+  MPI_Gather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
+  return counts;
+}
+
+void gather_to_first(const int* mine, int count, int* all, const std::vector<int>& counts,
+                     const std::vector<int>& offsets) {
+  MPI_Gatherv(mine, count, MPI_INT, all, counts.data(), offsets.data(), MPI_INT, 0, MPI_COMM_WORLD);
+}
+
+void gather_to_first(const double* mine, int count, double* all, const std::vector<int>& counts,
+                     const std::vector<int>& offsets) {
+  MPI_Gatherv(mine, count, MPI_DOUBLE, all, counts.data(), offsets.data(), MPI_DOUBLE, 0,
+              MPI_COMM_WORLD);
+}
+
+void broadcast_from_first(double* values, int count) {
+  MPI_Bcast(values, count, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+}
+
+#else // a job of one process
+
+MpiSession::MpiSession(int&, char**&) {}
+MpiSession::~MpiSession() = default;
+bool built_with_mpi() {
+  return false;
+}
+int world_rank() {
+  return 0;
+}
+int world_size() {
+  return 1;
+}
+long sum_over_ranks(long value) {
+  return value;
+}
+long max_over_ranks(long value) {
+  return value;
+}
+std::vector<double> sum_counts_over_ranks(const std::vector<double>& values) {
+  return values;
+}
+void broadcast_from_first(std::vector<double>&) {}
+std::string first_message(const std::string& mine) {
+  return mine;
+}
+void abort_all(int status) {
+  std::exit(status);
+}
+std::vector<int> all_to_all_counts(const std::vector<int>& send) {
+  return send;
+}
+void all_to_all_values(const double* send, const std::vector<int>& send_count,
+                       const std::vector<int>& send_offset, double* received,
+                       const std::vector<int>&, const std::vector<int>& receive_offset) {
+  std::copy(send + send_offset[0], send + send_offset[0] + send_count[0],
+            received + receive_offset[0]);
+}
+std::vector<int> gather_counts_to_first(int mine) {
+  return {mine};
+}
+void gather_to_first(const int* mine, int count, int* all, const std::vector<int>&,
+                     const std::vector<int>& offsets) {
+  std::copy(mine, mine + count, all + offsets[0]);
+}
+void gather_to_first(const double* mine, int count, double* all, const std::vector<int>&,
+                     const std::vector<int>& offsets) {
+  std::copy(mine, mine + count, all + offsets[0]);
+}
+void broadcast_from_first(double*, int) {}
+
+#endif
 
 } // namespace dsph::decomposition

@@ -1,9 +1,8 @@
-// The row exchange as one MPI_Alltoall of the counts and one MPI_Alltoallv of the rows.
+// The row exchange as one all-to-all of the counts and one of the rows (MPI_Alltoall,
+// MPI_Alltoallv).
 #include "row_exchange.hpp"
 
 #include "mpi_session.hpp"
-
-#include <mpi.h>
 
 #include <limits>
 #include <stdexcept>
@@ -32,15 +31,15 @@ std::vector<double> exchange_rows(const std::vector<std::vector<double>>& outgoi
     send_count[r] = static_cast<int>(rows.size());
     send.insert(send.end(), rows.begin(), rows.end());
   }
-  MPI_Alltoall(send_count.data(), 1, MPI_INT, receive_count.data(), 1, MPI_INT, MPI_COMM_WORLD);
+  receive_count = all_to_all_counts(send_count);
   long total = 0;
   for (int r = 0; r < ranks; ++r) {
     receive_offset[r] = static_cast<int>(total);
     total += receive_count[r];
   }
   std::vector<double> received(static_cast<std::size_t>(total));
-  MPI_Alltoallv(send.data(), send_count.data(), send_offset.data(), MPI_DOUBLE, received.data(),
-                receive_count.data(), receive_offset.data(), MPI_DOUBLE, MPI_COMM_WORLD);
+  all_to_all_values(send.data(), send_count, send_offset, received.data(), receive_count,
+                    receive_offset);
   return received;
 }
 

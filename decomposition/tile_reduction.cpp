@@ -1,10 +1,8 @@
-// Tile partials gathered to rank 0 (MPI_Gatherv), summed in tile order, broadcast.
+// Tile partials gathered to rank 0, summed in tile order, broadcast.
 #include "tile_reduction.hpp"
 
 #include "mpi_session.hpp"
 #include "neighbours/parallel.hpp"
-
-#include <mpi.h>
 
 #include <cstdio>
 #include <stdexcept>
@@ -32,8 +30,8 @@ std::vector<double> sum_over_tiles(const std::vector<int>& tiles,
                                 std::to_string(slots) + " slots");
   const int ranks = world_size(), rank = world_rank();
   const int mine = static_cast<int>(tiles.size());
-  std::vector<int> count(ranks), offset(ranks);
-  MPI_Gather(&mine, 1, MPI_INT, count.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
+  const std::vector<int> count = gather_counts_to_first(mine);
+  std::vector<int> offset(ranks);
   std::vector<int> all_tiles;
   std::vector<double> all_partials;
   std::vector<int> value_count(ranks), value_offset(ranks);
@@ -50,10 +48,9 @@ std::vector<double> sum_over_tiles(const std::vector<int>& tiles,
     all_tiles.resize(static_cast<std::size_t>(total));
     all_partials.resize(static_cast<std::size_t>(total) * slots);
   }
-  MPI_Gatherv(tiles.data(), mine, MPI_INT, all_tiles.data(), count.data(), offset.data(), MPI_INT,
-              0, MPI_COMM_WORLD);
-  MPI_Gatherv(partials.data(), static_cast<int>(partials.size()), MPI_DOUBLE, all_partials.data(),
-              value_count.data(), value_offset.data(), MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  gather_to_first(tiles.data(), mine, all_tiles.data(), count, offset);
+  gather_to_first(partials.data(), static_cast<int>(partials.size()), all_partials.data(),
+                  value_count, value_offset);
   std::vector<double> total(slots, 0.0);
   if (rank == 0) {
     std::vector<double> in_order(static_cast<std::size_t>(tile_count) * slots, 0.0);
@@ -69,7 +66,7 @@ std::vector<double> sum_over_tiles(const std::vector<int>& tiles,
     }
     total = sum_in_order(in_order, slots);
   }
-  MPI_Bcast(total.data(), static_cast<int>(slots), MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  broadcast_from_first(total.data(), static_cast<int>(slots));
   return total;
 }
 

@@ -2,6 +2,9 @@
 // and each body gets the motion its case gives.
 #include "case_scene.hpp"
 
+#include "bodies/body_clearance.hpp"
+#include "readings/probes.hpp"
+
 namespace dsph::geometry {
 
 Scene build_scene(const Case& c) {
@@ -38,6 +41,26 @@ std::vector<dsph::Solid> make_solids(const Case& c, const Scene& scene) {
     solids.push_back(std::move(s));
   }
   return solids;
+}
+
+std::size_t RunStart::ghost_count() const {
+  std::size_t ghosts = 0;
+  for (const Solid& s : scene.solids)
+    ghosts += s.ghost_count();
+  return ghosts;
+}
+
+RunStart prepare_run(const Case& c) {
+  RunStart start;
+  start.scene = build_scene(c); // the geometry checked before anything runs
+  start.solids = make_solids(c, start.scene);
+  start.steps = choose_time_step(c);
+  check_motion_clearance(start.solids, c.domain, kernel_clearance(c), start.steps.dt,
+                         start.steps.steps); // and the bodies' paths
+  check_probes(c, start.solids);
+  start.fluid = initial_particles(c, start.scene.fluid);
+  std::vector<Vec>().swap(start.scene.fluid);
+  return start;
 }
 
 } // namespace dsph::geometry

@@ -480,9 +480,11 @@ Case read_case(CaseReader& in, const std::filesystem::path& directory) {
 
 } // namespace
 
-LoadedCase load_case_text(const std::string& text, const std::string& source,
-                          const std::filesystem::path& directory,
-                          const std::vector<std::string>& overrides) {
+namespace {
+
+LoadedCase load_text(const std::string& text, const std::string& source,
+                     const std::filesystem::path& directory,
+                     const std::vector<std::string>& overrides, std::optional<double> D_over_dx) {
   // Checked before the overrides, with the parsed nodes (copies lose their lines).
   CaseReader parsed(parse_toml(text, source), source, {});
   parsed.check_known_keys();
@@ -490,6 +492,12 @@ LoadedCase load_case_text(const std::string& text, const std::string& source,
   std::set<std::string> overridden;
   for (const std::string& o : overrides)
     overridden.insert(apply_override(table, o));
+  if (D_over_dx) { // a number, as a command computed it: not written and parsed again
+    if (!table.contains("resolution"))
+      table.insert("resolution", toml::table{});
+    table["resolution"].as_table()->insert_or_assign("D_over_dx", *D_over_dx);
+    overridden.insert("resolution.D_over_dx");
+  }
   CaseReader checked(std::move(table), source, overridden);
   checked.check_known_keys();
   const bool background_pressure_given = bool(checked.table().at_path("fluid.p_background"));
@@ -501,6 +509,14 @@ LoadedCase load_case_text(const std::string& text, const std::string& source,
   loaded.directory = directory;
   loaded.resolved_toml = resolved_case_text(checked.table(), loaded.data, source);
   return loaded;
+}
+
+} // namespace
+
+LoadedCase load_case_text(const std::string& text, const std::string& source,
+                          const std::filesystem::path& directory,
+                          const std::vector<std::string>& overrides) {
+  return load_text(text, source, directory, overrides, std::nullopt);
 }
 
 void set_default_background_pressure(LoadedCase& loaded, double value, const std::string& why) {
@@ -516,6 +532,14 @@ LoadedCase load_case(const std::filesystem::path& path, const std::vector<std::s
   if (!text)
     throw InputError(path.string() + ": cannot open the case file");
   return load_case_text(*text, path.string(), path.parent_path(), overrides);
+}
+
+LoadedCase load_case(const std::filesystem::path& path, const std::vector<std::string>& overrides,
+                     double D_over_dx) {
+  const std::optional<std::string> text = read_whole_file(path.string());
+  if (!text)
+    throw InputError(path.string() + ": cannot open the case file");
+  return load_text(*text, path.string(), path.parent_path(), overrides, D_over_dx);
 }
 
 LoadedCase load_default_case(const std::vector<std::string>& overrides) {

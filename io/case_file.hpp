@@ -31,6 +31,10 @@ void set_default_background_pressure(LoadedCase& loaded, double value, const std
 // taken as strings). Throws InputError naming the file, key or override.
 LoadedCase load_case(const std::filesystem::path& path,
                      const std::vector<std::string>& overrides = {});
+// The same at the resolution D_over_dx (resolution.D_over_dx, set after the overrides), as
+// a command computed it (convergence, the benchmark).
+LoadedCase load_case(const std::filesystem::path& path, const std::vector<std::string>& overrides,
+                     double D_over_dx);
 LoadedCase load_case_text(const std::string& text, const std::string& source,
                           const std::filesystem::path& directory,
                           const std::vector<std::string>& overrides = {});

@@ -3,7 +3,8 @@
 # geometry/, io/, render/ and decomposition/ above it, each reading the core and itself
 # only, the command (app/) and the benchmark (bench/) on top. Every quoted include names
 # its room or library ("fluid/kernel.hpp", "io/case_file.hpp") unless it is of its own
-# folder; the outside libraries each stay in their layer: MPI in decomposition/, CGAL in
+# folder (the benchmark reads the command's app/flow_defaults.hpp, how a run reads its
+# case, and nothing else of it); the outside libraries each stay in their layer: MPI in decomposition/, CGAL in
 # geometry/, VTK in io/ and render/, HDF5 in io/. Prints every include that breaks a rule.
 # Usage: layers.sh REPOSITORY_ROOT
 set -euo pipefail
@@ -35,7 +36,10 @@ while IFS= read -r file; do
       io | geometry | render | decomposition)
         [[ $top == "$library" ]] || complain "$file" "$line: $library/ reads the core and itself only"
         ;;
-      bench) [[ $top != app ]] || complain "$file" "$line: the benchmark does not read the command" ;;
+      bench) # of the command, only how a run reads its case
+        [[ $top != app || $target == app/flow_defaults.hpp ]] ||
+          complain "$file" "$line: the benchmark reads only the command's run set-up"
+        ;;
       esac
     elif [[ $line =~ ^#include\ \<([A-Za-z0-9_]+) ]]; then
       header=${BASH_REMATCH[1]}

@@ -274,7 +274,7 @@ add_test(NAME "app: a run at --threads 1 and --threads 2 writes the same files b
 # Under mpirun, 2 and 3 ranks of one thread: the files of one process byte for byte (the
 # cylinder, the Taylor-Green box, the ellipse), a restart on 2 ranks from a 3-rank
 # checkpoint, bad input (exit 1) and a divergence (exit 2).
-if(TARGET deltasph_decomposition)
+if(DELTASPH_HAVE_MPI)
   add_test(NAME "app: mpirun -np 2 and 3 write one process's files byte for byte"
            COMMAND bash ${here}/ranks.sh ${app} ${cases} ${work}/ranks ${MPIEXEC_EXECUTABLE}
                    $<TARGET_FILE:vtu_rows>)
@@ -284,7 +284,7 @@ endif()
 
 # Open sides: a restart from a checkpoint taken while particles come in, 2 and 3 ranks
 # (with MPI), check's lines and the refusals of bad open sides.
-if(TARGET deltasph_decomposition)
+if(DELTASPH_HAVE_MPI)
   set(open_ranks ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:vtu_rows>)
 endif()
 add_test(NAME "app: open sides restart bit for bit while particles come in, on 1, 2 and 3 ranks; bad ones are refused"

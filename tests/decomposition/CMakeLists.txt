@@ -4,7 +4,15 @@ add_executable(decomposition_tests ../main.cpp test_tile_partition.cpp test_halo
 target_link_libraries(decomposition_tests PRIVATE deltasph_partition Catch2::Catch2)
 catch_discover_tests(decomposition_tests TEST_PREFIX "decomposition: ")
 
-if(TARGET deltasph_decomposition)
+# The layer as a build without MPI has it: its sources compiled again without DELTASPH_MPI.
+add_executable(decomposition_one_rank_tests ../main.cpp test_one_rank.cpp
+  ${PROJECT_SOURCE_DIR}/decomposition/mpi_session.cpp
+  ${PROJECT_SOURCE_DIR}/decomposition/row_exchange.cpp
+  ${PROJECT_SOURCE_DIR}/decomposition/tile_reduction.cpp)
+target_link_libraries(decomposition_one_rank_tests PRIVATE deltasph_partition Catch2::Catch2)
+catch_discover_tests(decomposition_one_rank_tests TEST_PREFIX "decomposition, no MPI: ")
+
+if(DELTASPH_HAVE_MPI)
   add_executable(decomposition_mpi_tests mpi_main.cpp test_distributed_pass.cpp
                                          test_distributed_rhs.cpp test_distributed_run.cpp
                                          test_distributed_bodies.cpp)
