@@ -207,7 +207,8 @@ void DistributedFluid::sorted(const NeighbourGrid& grid) {
   id_.swap(ids);
 }
 
-LocalFluid& DistributedFluid::gather(const StateView<const double>& y, const double* mass,
+StagePoints DistributedFluid::gather(const StateLayout&, const StateView<const double>& y,
+                                     const StateView<double>&, const double* mass,
                                      const std::vector<std::int32_t>& home) {
   const ScopeTimer timer(exchange_s_);
   const int rank = world_rank();
@@ -269,10 +270,27 @@ LocalFluid& DistributedFluid::gather(const StateView<const double>& y, const dou
       halo_place_[from - n] = static_cast<std::int32_t>(k);
     }
   }
-  return local_;
+  return StagePoints{local_.layout,
+                     StateView<const double>(local_.layout, local_.state.data()),
+                     StateView<double>(local_.layout, local_.derivative.data()),
+                     local_.mass.data(),
+                     local_.home_tile.data(),
+                     local_.own.data()};
 }
 
-const std::vector<char>& DistributedFluid::ghosts_to_extend(const GhostParticles& ghosts) {
+void DistributedFluid::own_derivatives(const StateView<double>& dydt) {
+  const StateView<const double> points(local_.layout, local_.derivative.data());
+  for (std::size_t k = 0; k < local_.own.size(); ++k) {
+    const std::int32_t i = local_.own[k];
+    for (int a = 0; a < dim; ++a) {
+      dydt.r[a][k] = points.r[a][i];
+      dydt.u[a][k] = points.u[a][i];
+    }
+    dydt.rho[k] = points.rho[i];
+  }
+}
+
+const std::vector<char>* DistributedFluid::ghosts_to_extend(const GhostParticles& ghosts) {
   const int rank = world_rank();
   extend_.assign(ghosts.size(), 0);
   ghost_cost_.assign(static_cast<std::size_t>(layout_.tile_count()), 0.0);
@@ -281,7 +299,7 @@ const std::vector<char>& DistributedFluid::ghosts_to_extend(const GhostParticles
     extend_[g] = plan_.owner(cell) == rank;
     ghost_cost_[layout_.tile_of(cell)] += 0.4;
   }
-  return extend_;
+  return &extend_;
 }
 
 namespace {

@@ -14,6 +14,15 @@
 
 namespace dsph::decomposition {
 
+// The points a rank's passes see at a stage: its own particles and its halo's, in one
+// process's order (by key), as a state of their own.
+struct LocalFluid {
+  StateLayout layout;
+  std::vector<double> state, derivative, mass;
+  std::vector<std::int32_t> home_tile; // own: its home tile; the halo's: -1
+  std::vector<std::int32_t> own;       // where each own particle is among the points
+};
+
 // When the tiles are cut again, by the cost of where things are now (the moving body
 // drags its ghosts and trackers along the tank): every `every` steps (0: never), if the
 // largest rank's cost is above `threshold` times the mean and a new cut lowers it. A
@@ -56,12 +65,19 @@ public:
   // ranks, unpacking): a rank's stage time less this is what its own cut costs.
   double exchange_s() const { return exchange_s_; }
 
-  Energies initial_energies() const override { return initial_; }
+  // Every rank's energies, from every particle of the case at the start.
+  Energies initial_energies(const StateView<const double>&, const double*, std::size_t,
+                            const SchemeParameters&) const override {
+    return initial_;
+  }
+  bool cut() const override { return true; }
   void migrate(StateLayout& layout, std::vector<double>& y, std::vector<double>& mass) override;
   void sorted(const NeighbourGrid& grid) override;
-  LocalFluid& gather(const StateView<const double>& y, const double* mass,
+  StagePoints gather(const StateLayout& layout, const StateView<const double>& y,
+                     const StateView<double>& dydt, const double* mass,
                      const std::vector<std::int32_t>& home) override;
-  const std::vector<char>& ghosts_to_extend(const GhostParticles& ghosts) override;
+  void own_derivatives(const StateView<double>& dydt) override;
+  const std::vector<char>* ghosts_to_extend(const GhostParticles& ghosts) override;
   ExtensionCounts share_ghosts(GhostParticles& ghosts, const ExtensionCounts& mine) override;
   void collect_ghosts(GhostParticles& ghosts) override;
   void share_halo(const std::vector<double*>& fields) override;
@@ -72,8 +88,8 @@ public:
   void collect_point_values(const std::vector<Vec>& points, std::size_t width,
                             std::vector<double>& values) override;
   std::vector<double> sum(const std::vector<double>& partials, std::size_t slots) override;
-  const std::vector<int>& tiles() const override { return tiles_; }
-  const std::vector<char>& own_cells() const override { return own_cells_; }
+  const std::vector<int>* tiles() const override { return &tiles_; }
+  const std::vector<char>* own_cells() const override { return &own_cells_; }
   std::string first_divergence(const std::string& mine) override { return first_message(mine); }
   void share_buffer_ghosts(GhostParticles& ghosts, std::size_t first) override;
   std::vector<double> rows_in_one_order(const std::vector<double>& rows, std::size_t width,

@@ -40,6 +40,7 @@ add_library(deltasph_core
   readings/trackers.cpp
   # stepper/: the state, Runge-Kutta, the time step and the Simulation that steps a case
   stepper/runge_kutta.cpp
+  stepper/serial_exchange.cpp
   stepper/simulation.cpp
   stepper/simulation_readings.cpp
   stepper/time_step.cpp)

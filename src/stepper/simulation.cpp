@@ -7,6 +7,7 @@
 #include "neighbours/instruction_set.hpp"
 #include "neighbours/parallel.hpp"
 #include "phase_clock.hpp"
+#include "serial_exchange.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -29,7 +30,8 @@ Simulation::Simulation(const Case& c, FluidParticles particles, std::vector<Soli
       solids_(std::move(solids)), ghost_grid_(c.domain, scheme_.kernel.support(), grid_pad(c)),
       time_step_(choose_time_step(c)),
       tracker_interpolation_(c.domain, scheme_.kernel.support(), grid_pad(c)),
-      grid_(c.domain, scheme_.kernel.support(), grid_pad(c)), exchange_(std::move(exchange)) {
+      grid_(c.domain, scheme_.kernel.support(), grid_pad(c)),
+      exchange_(exchange ? std::move(exchange) : std::make_shared<SerialExchange>()) {
   // Chosen here, before any pass: a bad DELTASPH_ISA stops the run before it starts.
   pair_loop_instruction_set();
   // The open sides as solids of their own after the case's, for their ledger columns; their
@@ -71,10 +73,8 @@ Simulation::Simulation(const Case& c, FluidParticles particles, std::vector<Soli
   mass_ = std::move(particles.mass);
   residual_floor_ = 1e-3 * c.fluid.rho0 * std::pow(c.reference.U, 3) * c.reference.L;
   fields_.resize(n); // the density-gradient pass sizes the shift velocity
-  initial_ = exchange_ ? exchange_->initial_energies()
-                       : compute_energies(state(), mass_.data(), n, scheme_.eos, scheme_.gravity);
-  if (exchange_)
-    home_tiles_now();
+  initial_ = exchange_->initial_energies(state(), mass_.data(), n, scheme_);
+  home_tiles_now();
 }
 
 std::vector<std::int32_t> Simulation::tiles_of_cells_now() const {
@@ -96,22 +96,18 @@ void Simulation::evaluate(double t, const std::vector<double>& y_flat,
                           std::vector<double>& dydt_flat, int stage) {
   const StateView<const double> own(layout_, y_flat.data());
   const StateView<double> own_dydt(layout_, dydt_flat.data());
-  if (exchange_ && !in_step_ && !home_tiles_fresh_)
-    throw std::logic_error("Simulation::evaluate: a run cut among ranks outside a step must "
-                           "first give its particles to their owners (settle_outside_step)");
+  if (!in_step_ && !home_tiles_fresh_)
+    throw std::logic_error("Simulation::evaluate: outside a step the particles must first go "
+                           "to the owners of their cells now (settle_outside_step)");
   PhaseClock clock;
   // The points the passes see: this process's particles, or a rank's own particles and
   // its halo's, computing only its own (their home tiles; the halo's are -1).
-  LocalFluid* local = exchange_ ? &exchange_->gather(own, mass_.data(), home_tile_) : nullptr;
-  local_ = local;
-  const std::size_t n = local ? local->layout.fluid() : layout_.fluid();
-  const StateView<const double> y =
-      local ? StateView<const double>(local->layout, local->state.data()) : own;
-  const StateView<double> dydt =
-      local ? StateView<double>(local->layout, local->derivative.data()) : own_dydt;
-  const double* mass = local ? local->mass.data() : mass_.data();
-  if (local)
-    fields_.resize(n);
+  points_ = exchange_->gather(layout_, own, own_dydt, mass_.data(), home_tile_);
+  const std::size_t n = points_.layout.fluid();
+  const StateView<const double> y = points_.state;
+  const StateView<double> dydt = points_.derivative;
+  const double* mass = points_.mass;
+  fields_.resize(n);
   fields_.update_position(case_.domain, y.r, n);
   grid_.build({fields_.position[0].data(), fields_.position[1].data()}, n);
   fields_.update_pressure_and_volume(scheme_, y.rho, mass, n);
@@ -131,41 +127,29 @@ void Simulation::evaluate(double t, const std::vector<double>& y_flat,
     ghost_points.plane = ghost_sight_planes_.data();
     ghost_grid_.build(ghost_points.r, ghosts_.size());
     ghost_points.grid = &ghost_grid_;
-    const std::vector<char>* extend = exchange_ ? &exchange_->ghosts_to_extend(ghosts_) : nullptr;
-    ExtensionCounts counts =
-        extend_to_ghosts(scheme_, viscous_, grid_, y, fields_, ghosts_, extend);
-    if (exchange_)
-      counts = exchange_->share_ghosts(ghosts_, counts);
+    const std::vector<char>* extend = exchange_->ghosts_to_extend(ghosts_);
+    const ExtensionCounts counts = exchange_->share_ghosts(
+        ghosts_, extend_to_ghosts(scheme_, viscous_, grid_, y, fields_, ghosts_, extend));
     extension_counts_.shepard += counts.shepard;
     extension_counts_.empty += counts.empty;
   }
   phases_.ghosts += clock.lap();
   compute_density_gradient(scheme_, grid_, y.rho, fields_, ghost_points, ghosts_,
                            &neighbour_lists_);
-  if (exchange_) { // the halo's, from their owners, for the right-hand side
-    std::vector<double*> shared = {fields_.density_gradient[0].data(),
-                                   fields_.density_gradient[1].data()};
-    if (scheme_.shifting != Shifting::none)
-      shared.insert(shared.end(),
-                    {fields_.shift_velocity[0].data(), fields_.shift_velocity[1].data()});
-    exchange_->share_halo(shared);
-  }
+  // The halo's, from their owners, for the right-hand side.
+  std::vector<double*> shared = {fields_.density_gradient[0].data(),
+                                 fields_.density_gradient[1].data()};
+  if (scheme_.shifting != Shifting::none)
+    shared.insert(shared.end(),
+                  {fields_.shift_velocity[0].data(), fields_.shift_velocity[1].data()});
+  exchange_->share_halo(shared);
   phases_.density_gradient += clock.lap();
-  const HomeTiles home = local ? HomeTiles{local->home_tile.data(), &exchange_->tiles()}
-                               : HomeTiles{in_step_ ? home_tile_.data() : nullptr, nullptr};
+  const HomeTiles home{points_.home_tile, exchange_->tiles()};
   const std::size_t slots = fluid_rhs_slots(solids_.size());
   const std::vector<double> partials =
       fluid_rhs_partials(scheme_, grid_, y, mass, fields_, ghost_points, ghosts_, solids_.size(),
                          dydt, &neighbour_lists_, home);
-  if (local)
-    for (std::size_t k = 0; k < local->own.size(); ++k) {
-      const std::int32_t i = local->own[k];
-      for (int a = 0; a < dim; ++a) {
-        own_dydt.r[a][k] = dydt.r[a][i];
-        own_dydt.u[a][k] = dydt.u[a][i];
-      }
-      own_dydt.rho[k] = dydt.rho[i];
-    }
+  exchange_->own_derivatives(own_dydt);
   StagePowers powers = stage_powers(sum_tiles(partials, slots), solids_.size(), own_dydt);
   phases_.rhs += clock.lap();
   // Every rank of a cut run carries every tracker; each one's velocity is read from the
@@ -174,11 +158,9 @@ void Simulation::evaluate(double t, const std::vector<double>& y_flat,
     tracker_interpolation_.velocity(
         scheme_.kernel, grid_, {fields_.position[0].data(), fields_.position[1].data()},
         {y.u[0], y.u[1]}, fields_.volume.data(), {own.tracker[0], own.tracker[1]},
-        layout_.trackers(), {own_dydt.tracker[0], own_dydt.tracker[1]},
-        exchange_ ? &exchange_->own_cells() : nullptr);
-    if (exchange_)
-      exchange_->share_tracker_velocities({own.tracker[0], own.tracker[1]}, layout_.trackers(),
-                                          {own_dydt.tracker[0], own_dydt.tracker[1]});
+        layout_.trackers(), {own_dydt.tracker[0], own_dydt.tracker[1]}, exchange_->own_cells());
+    exchange_->share_tracker_velocities({own.tracker[0], own.tracker[1]}, layout_.trackers(),
+                                        {own_dydt.tracker[0], own_dydt.tracker[1]});
   }
   phases_.trackers += clock.lap();
 
@@ -213,14 +195,11 @@ LedgerRow Simulation::make_row(double t, const std::vector<double>& y_flat,
   LedgerRow row;
   row.t = t;
   // Per home tile as a decomposition adds them (the ranks' sum when cut); outside a step
-  // each particle's home tile is that of its cell now (a cut run's home_tiles_now).
-  const std::vector<std::int32_t> tiles_now =
-      exchange_ || in_step_ ? std::vector<std::int32_t>{} : tiles_of_cells_now();
-  const std::int32_t* home = tiles_now.empty() ? home_tile_.data() : tiles_now.data();
-  row.energies = energies_from(sum_tiles(
-      energy_partials(y, mass_.data(), layout_.fluid(), scheme_.eos, scheme_.gravity, home,
-                      exchange_ ? &exchange_->tiles() : nullptr, grid_.tile_count()),
-      3));
+  // each particle's home tile is that of its cell now (home_tiles_now).
+  row.energies = energies_from(
+      sum_tiles(energy_partials(y, mass_.data(), layout_.fluid(), scheme_.eos, scheme_.gravity,
+                                home_tile_.data(), exchange_->tiles(), grid_.tile_count()),
+                3));
   row.powers = p;
   row.Q_V = y[Integral::Q_V];
   row.Q_delta = y[Integral::Q_delta];
@@ -243,7 +222,7 @@ LedgerRow Simulation::make_row(double t, const std::vector<double>& y_flat,
 }
 
 void Simulation::settle_outside_step() {
-  if (!exchange_ || in_step_ || home_tiles_fresh_)
+  if (in_step_ || home_tiles_fresh_)
     return;
   exchange_->migrate(layout_, y_, mass_); // the particles keep one process's order (keys)
   fields_.resize(layout_.fluid());
@@ -265,11 +244,10 @@ const OutputFields& Simulation::output_fields() {
   std::vector<double>& dydt_flat = rk_.spare(y_.size());
   evaluate(t_, y_, dydt_flat, 0);
   sample_this_step_ = sampled;
-  const StateView<const double> points =
-      local_ ? StateView<const double>(local_->layout, local_->state.data()) : state();
-  compute_output_fields(scheme_.kernel, grid_, points, fields_, ghost_points_, ghosts_, output_);
-  if (exchange_) // the halo's vorticity, which its owners computed from all its neighbours
-    exchange_->share_halo({output_.vorticity.data()});
+  compute_output_fields(scheme_.kernel, grid_, points_.state, fields_, ghost_points_, ghosts_,
+                        output_);
+  // The halo's vorticity, which its owners computed from all its neighbours.
+  exchange_->share_halo({output_.vorticity.data()});
   const StateView<const double> dydt(layout_, dydt_flat.data());
   for (int a = 0; a < dim; ++a)
     tracker_velocity_[a].assign(dydt.tracker[a], dydt.tracker[a] + layout_.trackers());
@@ -279,11 +257,8 @@ const OutputFields& Simulation::output_fields() {
 Simulation::VelocityNoise Simulation::velocity_noise(double vorticity) {
   const OutputFields& out = output_fields();
   // Per tile of each particle's cell now, as current_row sums the energies.
-  const std::vector<std::int32_t> tiles_now =
-      exchange_ ? std::vector<std::int32_t>{} : tiles_of_cells_now();
-  const std::int32_t* home = tiles_now.empty() ? home_tile_.data() : tiles_now.data();
   const std::vector<double> sums =
-      sum_tiles(particle_partials(layout_.fluid(), home, exchange_ ? &exchange_->tiles() : nullptr,
+      sum_tiles(particle_partials(layout_.fluid(), home_tile_.data(), exchange_->tiles(),
                                   grid_.tile_count(), 2,
                                   [&](std::size_t i, double* partial) {
                                     const std::size_t k = point_of(i);
@@ -430,10 +405,8 @@ std::size_t Simulation::pair_count() {
 }
 
 void Simulation::sort_by_cell() {
-  if (exchange_) {
-    exchange_->migrate(layout_, y_, mass_);
-    fields_.resize(layout_.fluid());
-  }
+  exchange_->migrate(layout_, y_, mass_);
+  fields_.resize(layout_.fluid());
   const std::size_t n = layout_.fluid();
   const StateView<const double> y(layout_, y_.data());
   fields_.update_position(case_.domain, y.r, n);
@@ -460,8 +433,7 @@ void Simulation::sort_by_cell() {
     home_tile_[k] = grid_.tile_of(grid_.cell_of(Vec(x[0][order[k]], x[1][order[k]])));
   }
   std::copy_n(mass_sorted, n, mass_.data());
-  if (exchange_)
-    exchange_->sorted(grid_);
+  exchange_->sorted(grid_);
 }
 
 void Simulation::step(bool sample_ledger) {
@@ -513,15 +485,15 @@ void Simulation::resize_open_ghosts() {
 std::vector<double> Simulation::outflow_strip_sums() const {
   const StateView<const double> y = state();
   const Vec e = open_.outward();
-  const std::vector<double> partials = particle_partials(
-      layout_.fluid(), home_tile_.data(), exchange_ ? &exchange_->tiles() : nullptr,
-      grid_.tile_count(), open_.strip_slots(), [&](std::size_t i, double* partial) {
-        const long row = open_.strip_row(Vec(y.r[0][i], y.r[1][i]));
-        if (row < 0)
-          return;
-        partial[2 * row] += y.u[0][i] * e[0] + y.u[1][i] * e[1];
-        partial[2 * row + 1] += 1.0;
-      });
+  const std::vector<double> partials =
+      particle_partials(layout_.fluid(), home_tile_.data(), exchange_->tiles(), grid_.tile_count(),
+                        open_.strip_slots(), [&](std::size_t i, double* partial) {
+                          const long row = open_.strip_row(Vec(y.r[0][i], y.r[1][i]));
+                          if (row < 0)
+                            return;
+                          partial[2 * row] += y.u[0][i] * e[0] + y.u[1][i] * e[1];
+                          partial[2 * row + 1] += 1.0;
+                        });
   return sum_tiles(partials, open_.strip_slots());
 }
 
@@ -543,8 +515,7 @@ double particle_energy(const Vec& r, const Vec& u, double rho, double m,
 void Simulation::cross_open_sides() {
   const std::size_t first = ghosts_.fixed_count();
   const double t = last_stage_time_;
-  if (exchange_)
-    exchange_->share_buffer_ghosts(ghosts_, first);
+  exchange_->share_buffer_ghosts(ghosts_, first);
   if (open_.strip_slots() > 0)
     open_.update_reference(outflow_strip_sums(), time_step_.dt);
   // Every rank has every arrival, in one order; it keeps those in its cells.
@@ -569,8 +540,7 @@ void Simulation::cross_open_sides() {
     rows.insert(rows.end(), {static_cast<double>(side), y.r[0][i], y.r[1][i], y.u[0][i], y.u[1][i],
                              y.rho[i], mass_[i]});
   }
-  if (exchange_)
-    rows = exchange_->rows_in_one_order(rows, width, leaving);
+  rows = exchange_->rows_in_one_order(rows, width, leaving);
   FluidParticles out; // through the outflow, into its buffer
   for (std::size_t k = 0; k < rows.size(); k += width) {
     const double* row = rows.data() + k;
@@ -604,8 +574,7 @@ void Simulation::cross_open_sides() {
       ++trackers_dropped_;
     }
   rebuild_state(dropped, mine, trackers_gone);
-  if (exchange_)
-    exchange_->particles_replaced(dropped, numbers);
+  exchange_->particles_replaced(dropped, numbers);
   resize_open_ghosts();
 }
 
@@ -661,17 +630,18 @@ void Simulation::rebuild_state(const std::vector<char>& dropped, const FluidPart
 }
 
 bool Simulation::reads_at(const Vec& x) const {
-  return !exchange_ || exchange_->own_cells()[static_cast<std::size_t>(grid_.cell_of(
-                           Vec(case_.domain.wrap(0, x[0]), case_.domain.wrap(1, x[1]))))];
+  const std::vector<char>* own = exchange_->own_cells();
+  return !own || (*own)[static_cast<std::size_t>(
+                     grid_.cell_of(Vec(case_.domain.wrap(0, x[0]), case_.domain.wrap(1, x[1]))))];
 }
 
 std::vector<double> Simulation::sum_tiles(const std::vector<double>& partials,
                                           std::size_t slots) const {
-  return exchange_ ? exchange_->sum(partials, slots) : sum_in_order(partials, slots);
+  return exchange_->sum(partials, slots);
 }
 
 void Simulation::refuse_cut(const char* what) const {
-  if (exchange_)
+  if (exchange_->cut())
     throw std::logic_error(std::string("Simulation::") + what +
                            " reads the fluid of one process; a run cut among ranks has none yet");
 }
@@ -687,14 +657,13 @@ void Simulation::check_finite() const {
     if (!ok) {
       std::ostringstream msg;
       msg << "the run diverged at t = " << t_ << " (step " << step_ << "): fluid particle " << i
-          << (exchange_ ? " of its rank" : "") << " at (" << y.r[0][i] << ", " << y.r[1][i]
+          << (exchange_->cut() ? " of its rank" : "") << " at (" << y.r[0][i] << ", " << y.r[1][i]
           << ") has rho = " << y.rho[i] << ", u = (" << y.u[0][i] << ", " << y.u[1][i] << ")";
       diverged = msg.str();
     }
   }
   // Every rank of a cut run stops at the same step, with the first rank's message.
-  if (exchange_)
-    diverged = exchange_->first_divergence(diverged);
+  diverged = exchange_->first_divergence(diverged);
   if (!diverged.empty())
     throw Divergence(diverged);
 }

@@ -93,11 +93,12 @@ class Simulation {
 public:
   // solids: the bodies with their motion, then the walls (geometry/ lays out ghosts).
   // The trackers of c.trackers are seeded here (seed_trackers).
-  // With `exchange` (stage_exchange.hpp), `particles` are this rank's own of a run cut
-  // among ranks, advanced as one process would. Probes, current_row and the surface
-  // stresses then answer as one process does (each value read by the rank that owns the
-  // cell it is read in; collective calls); output_fields() holds the values of the rank's
-  // points (its own and its halo's, fluid_fields() too; point_of says where an own
+  // `exchange` (stage_exchange.hpp): where the particles meet other processes'; without
+  // one (null) the simulation is one process (serial_exchange.hpp). With a cut run's
+  // (decomposition/), `particles` are this rank's own, advanced as one process would. Probes,
+  // current_row and the surface stresses then answer as one process does (each value read by the
+  // rank that owns the cell it is read in; collective calls); output_fields() holds the values of
+  // the rank's points (its own and its halo's, fluid_fields() too; point_of says where an own
   // particle is among them); snapshots and restores hold this rank's particles (gather
   // them to one process with decomposition/gathered_snapshot.hpp), particles_inside_bodies
   // counts this rank's only, and ghosts() holds current fields only where this rank's
@@ -208,14 +209,11 @@ public:
   // Where own particle i is among the points of the last evaluation, whose values
   // fluid_fields() and output_fields() hold: i itself in one process.
   std::size_t point_of(std::size_t i) const {
-    return local_ ? static_cast<std::size_t>(local_->own[i]) : i;
+    return points_.own ? static_cast<std::size_t>(points_.own[i]) : i;
   }
   // A cut run, after output_fields(): every ghost's fields on the first rank too, for its
   // frames. Collective; nothing in one process.
-  void collect_ghosts() {
-    if (exchange_)
-      exchange_->collect_ghosts(ghosts_);
-  }
+  void collect_ghosts() { exchange_->collect_ghosts(ghosts_); }
 
   // Bytes held by the simulation's particle arrays (state, RK4 buffers, fields, grid).
   std::size_t memory_bytes() const;
@@ -268,7 +266,7 @@ private:
   // so that a restart, which has no sort behind it, repeats them bit for bit.
   std::vector<std::int32_t> home_tile_;
   bool in_step_ = false;
-  bool home_tiles_fresh_ = false;  // a cut run's home tiles are its cells' (home_tiles_now)
+  bool home_tiles_fresh_ = false;  // the home tiles are the cells' now (home_tiles_now)
   std::vector<RigidState> states_; // of each solid at the stage being evaluated
   OtherPoints ghost_points_;       // the ghost grid of the last evaluated stage
   OutputFields output_;
@@ -276,8 +274,8 @@ private:
   NeighbourGrid grid_;
   NeighbourLists neighbour_lists_; // found by the density gradient, read by the RHS
   RungeKutta4 rk_;
-  std::shared_ptr<StageExchange> exchange_;
-  LocalFluid* local_ = nullptr; // the points of the last evaluated stage, when cut
+  std::shared_ptr<StageExchange> exchange_; // never null: one process's is a SerialExchange
+  StagePoints points_;                      // the points of the last evaluated stage
   Energies initial_;
   double t_ = 0.0;
   long step_ = 0;
@@ -308,18 +306,18 @@ private:
   // The buffer's count changed: the ghosts' tail and its sight planes follow.
   void resize_open_ghosts();
   void refuse_cut(const char* what) const;
-  // A cut run outside a step: each particle's home tile is that of its cell now, as one
-  // process sums an evaluation outside a step.
+  // Outside a step: each particle's home tile is that of its cell now (restarts repeat
+  // such evaluations bit for bit: they have no sort behind them).
   void home_tiles_now();
   // The tile of each particle's cell now.
   std::vector<std::int32_t> tiles_of_cells_now() const;
-  // A cut run about to be evaluated outside a step: its particles to the owners of their
-  // cells now (their order, one process's, kept), and their home tiles those cells'.
+  // About to be evaluated outside a step: a cut run's particles to the owners of their
+  // cells now (their order, one process's, kept), and the home tiles those cells'.
   void settle_outside_step();
-  // Whether this process reads the fluid at x: always in one process; when cut, if it
-  // owns x's cell (its halo then holds every particle within 2h of x).
+  // Whether this process reads the fluid at x: if it owns x's cell (every cell in one
+  // process; when cut, its halo then holds every particle within 2h of x).
   bool reads_at(const Vec& x) const;
-  // Tile partials added in tile order: this process's, or every rank's when cut.
+  // Tile partials added in tile order: this process's with every other rank's.
   std::vector<double> sum_tiles(const std::vector<double>& partials, std::size_t slots) const;
 };
 

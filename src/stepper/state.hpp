@@ -45,6 +45,7 @@ template <class T> struct StateView {
   T* integral = nullptr;
   PerAxis<T*> tracker{};
 
+  StateView() = default;
   StateView(const StateLayout& layout, T* data) {
     for (int a = 0; a < dim; ++a) {
       r[a] = data + layout.position(a);
