@@ -42,7 +42,9 @@ add_library(deltasph_core
   stepper/runge_kutta.cpp
   stepper/serial_exchange.cpp
   stepper/simulation.cpp
+  stepper/simulation_open_sides.cpp
   stepper/simulation_readings.cpp
+  stepper/simulation_snapshot.cpp
   stepper/time_step.cpp)
 target_include_directories(deltasph_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(deltasph_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
