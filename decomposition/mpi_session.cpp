@@ -26,6 +26,11 @@ bool started() {
 } // namespace
 
 MpiSession::MpiSession(int& argc, char**& argv) {
+  // Open MPI starts a process launched alone (a singleton) with a helper daemon that takes
+  // about 2 % of a core beside the run and a quarter of a second to start; asked to stay
+  // isolated it does without (it would only serve MPI_Comm_spawn, unused here). Not
+  // overwritten if set; ignored under mpirun and by other MPI implementations.
+  setenv("OMPI_MCA_ess_singleton_isolated", "1", 0);
   int provided = 0;
   MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
 }
