@@ -25,8 +25,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "deltasph: %s\n", e.what());
     return 1;
   }
-  // MPI for the commands that read a case or a run (started alone, it costs half a
-  // second): the others print at once, on every rank under mpirun.
+  // MPI for the commands that read a case or a run (started alone, it costs a quarter
+  // of a second): the others print at once, on every rank under mpirun.
   const bool quick =
       options.command == "help" || options.command == "version" || options.command == "keys";
   std::optional<ranks::MpiSession> session;

@@ -6,6 +6,7 @@
 # VTK reads them back, summary.json's figures). Run it with the build before a change
 # and the build after it; it is not a test of the physics. The old build's runs stay in
 # WORK_DIR and are reused by the next call.
+# Every shipped case (cases/*.toml) and the square under gravity of the tests.
 # Usage: same_outputs.sh OLD_DELTASPH NEW_DELTASPH WORK_DIR MPIEXEC VTU_ROWS
 set -Eeuo pipefail
 old=$1
@@ -32,6 +33,13 @@ cases=(
   "naca0012|$here/cases/naca0012.toml --set resolution.D_over_dx=10 --set time.end=0.3"
   "taylor_green|$here/cases/taylor_green.toml --set time.end=0.2"
   "schaefer_turek_2d1|$here/cases/schaefer_turek_2d1.toml --set resolution.D_over_dx=8 --set time.end=0.4"
+  "schaefer_turek_2d2|$here/cases/schaefer_turek_2d2.toml --set resolution.D_over_dx=8 --set time.end=0.3"
+  "square|$here/cases/square.toml --set resolution.D_over_dx=10 --set time.end=0.3"
+  "square_prism|$here/cases/square_prism.toml --set resolution.D_over_dx=10 --set time.end=0.3"
+  "cylinder_strouhal|$here/cases/cylinder_strouhal.toml --set resolution.D_over_dx=8 --set time.end=0.3"
+  "cylinder_wake|$here/cases/cylinder_wake.toml --set resolution.D_over_dx=8 --set time.end=0.3"
+  "hydrostatic|$here/cases/hydrostatic.toml --set time.end=0.2"
+  "poiseuille|$here/cases/poiseuille.toml --set time.end=0.4"
 )
 for entry in "${cases[@]}"; do
   name=${entry%%|*}

@@ -190,8 +190,13 @@ add_test(NAME "app: the defaults hold the fluid at thin ends: the ellipse at D/d
 # ghosts split between two faces (instead of the body's velocity) 1.96 dx into a notch.
 add_test(NAME "app: the defaults hold a star's fluid in its concave notches (D/dx = 20, to tU/D = 5)"
          COMMAND bash ${here}/solids_hold.sh ${app} ${here}/data/star.toml ${work}/star_holds --threads 2)
+# An L-shaped body's one concave corner, facing the flow at 45 degrees, D/dx = 20, to
+# tU/D = 5 (measured 2026-12-23: deepest 0.0 dx, no sample with fluid inside).
+add_test(NAME "app: the defaults hold an L-shaped body's fluid in its concave corner (D/dx = 20, to tU/D = 5)"
+         COMMAND bash ${here}/solids_hold.sh ${app} ${here}/data/lshape.toml ${work}/lshape_holds --threads 2)
 set_tests_properties("app: the defaults hold a square's fluid (90-degree corners, D/dx = 30, to tU/D = 5), its drag without acoustic noise"
                      "app: the defaults hold a star's fluid in its concave notches (D/dx = 20, to tU/D = 5)"
+                     "app: the defaults hold an L-shaped body's fluid in its concave corner (D/dx = 20, to tU/D = 5)"
                      "app: the defaults hold the cylinder's fluid at D/dx = 8 and 10 to tU/D = 18"
                      "app: the defaults hold the fluid at thin ends: the ellipse at D/dx = 16 to tU/D = 25, the NACA 0012 at chord/dx = 40"
                      PROPERTIES PROCESSORS 2 TIMEOUT 900)
