@@ -3,9 +3,10 @@
 # background pressure) holds its fluid: the run finishes, no fluid particle is ever
 # deeper than 0.5 dx below the body's surface at a ledger sample, and no mirror node
 # is left without fluid (no void opens beside a body).
+# With DEEPEST_BELOW set (in dx), no particle deeper than that instead of 0.5 dx.
 # With DRAG_NOISE_BELOW set (a fraction), also the first body's pressure-drag noise
 # (drag_noise.awk: about its mean over 0.5 D/U, over tU/D in [2, 5]) must be below it.
-# Usage: [DRAG_NOISE_BELOW=F] solids_hold.sh DELTASPH CASE.toml WORK_DIR [--set KEY=VALUE]...
+# Usage: [DEEPEST_BELOW=D] [DRAG_NOISE_BELOW=F] solids_hold.sh DELTASPH CASE.toml WORK_DIR [--set KEY=VALUE]...
 # A case naming the paper's scheme has those lines taken out first (into
 # WORK_DIR/defaults.toml: such a case must not name files relative to itself).
 source "$(dirname "$0")/common.sh" "$@"
@@ -28,7 +29,7 @@ grep -q "^shifting = 'delta_plus'" "$work/run/case.toml" || fail "the run did no
 grep -q '^# p_background: not given; the default' "$work/run/case.toml" ||
   fail "the run did not use the default background pressure"
 test "$(value status)" = '"finished"' || fail "the run did not finish"
-awk -v d="$(value deepest_below_surface_dx)" 'BEGIN { exit !(d < 0.5) }' ||
+awk -v d="$(value deepest_below_surface_dx)" -v limit="${DEEPEST_BELOW:-0.5}" 'BEGIN { exit !(d < limit) }' ||
   fail "a particle got $(value deepest_below_surface_dx) dx deep into the body"
 test "$(value mirror_nodes_without_fluid)" -eq 0 || fail "mirror nodes without fluid"
 if [ -n "${DRAG_NOISE_BELOW:-}" ]; then
