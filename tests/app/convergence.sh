@@ -4,7 +4,7 @@
 # Delta terms, and per body the force coefficients' means over the window, which are the
 # runs' own summary.json means (the order and Richardson columns need three
 # resolutions: NaN here; their arithmetic is tests/test_richardson.cpp's).
-# Usage: convergence.sh DELTASPH CASE.toml WORK_DIR
+# Usage: convergence.sh DELTASPH CASE.toml WORK_DIR (CASE: cases/cylinder.toml)
 # shellcheck source=common.sh
 source "$(dirname "$0")/common.sh" "$@"
 # shellcheck source=json_value.sh
@@ -13,6 +13,15 @@ source "$(dirname "$0")/json_value.sh"
   2>"$work/convergence.log" || fail "convergence: $(tail -n 3 "$work/convergence.log")"
 for r in 8 16; do
   test -f "$work/D_over_dx_$r/ledger.csv" || fail "no ledger.csv at D/dx = $r"
+done
+# Each run at its own resolution: the lattice fills the shipped cylinder's 22 m x 5 m tank
+# less the cylinder (D = 1 m) at dx = D / r, (110 - pi/4) r^2 particles, within the
+# surface's 2 %.
+for r in 8 16; do
+  n=$(json_value "$work/D_over_dx_$r/summary.json" particles.fluid) || fail "no fluid count at D/dx = $r"
+  awk -v n="$n" -v r="$r" 'BEGIN { want = (22 * 5 - 3.14159265 / 4) * r * r; d = n - want
+    if (d < 0) d = -d; exit !(d < 0.02 * want) }' ||
+    fail "D_over_dx_$r holds $n fluid particles, not (110 - pi/4) $r^2"
 done
 test -s "$work/convergence.png" || fail "no convergence.png"
 test -s "$work/convergence_forces.png" || fail "no convergence_forces.png"
