@@ -191,9 +191,9 @@ add_test(NAME "app: the defaults hold the fluid at thin ends: the ellipse at D/d
 add_test(NAME "app: the defaults hold a star's fluid in its concave notches (D/dx = 20, to tU/D = 5)"
          COMMAND bash ${here}/solids_hold.sh ${app} ${here}/data/star.toml ${work}/star_holds --threads 2)
 # An L-shaped body's one concave corner, facing the motion, D/dx = 20, to tU/D = 5: no
-# particle deeper than 0.01 dx (the walls' transport takes out every motion into the
-# surface at it, so none crosses). Measured 2026-12-23: 0.0 dx, no sample with fluid
-# inside; with the paper's wall transport (fluid) 0.028 dx, one sample.
+# particle deeper than 0.01 dx (at its flat faces the walls' transport takes out every
+# motion into the surface). Measured 2026-12-23: 0.0 dx, no sample with fluid inside;
+# with the paper's wall transport (fluid) 0.028 dx, one sample.
 add_test(NAME "app: the defaults hold an L-shaped body's fluid in its concave corner (D/dx = 20, to tU/D = 5)"
          COMMAND sh -c "DEEPEST_BELOW=0.01 bash \"$0\" \"$1\" \"$2\" \"$3\" --threads 2"
                  ${here}/solids_hold.sh ${app} ${here}/data/lshape.toml ${work}/lshape_holds)
