@@ -31,8 +31,7 @@ void resolve_flow_defaults(io::LoadedCase& loaded) {
 io::LoadedCase load_run_case(const std::filesystem::path& path,
                              const std::vector<std::string>& overrides,
                              std::optional<double> D_over_dx) {
-  io::LoadedCase loaded =
-      D_over_dx ? io::load_case(path, overrides, *D_over_dx) : io::load_case(path, overrides);
+  io::LoadedCase loaded = io::load_case(path, overrides, D_over_dx);
   resolve_flow_defaults(loaded);
   return loaded;
 }

@@ -527,15 +527,8 @@ void set_default_background_pressure(LoadedCase& loaded, double value, const std
                          "p_background: not given; the default for this flow, " + why);
 }
 
-LoadedCase load_case(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
-  const std::optional<std::string> text = read_whole_file(path.string());
-  if (!text)
-    throw InputError(path.string() + ": cannot open the case file");
-  return load_case_text(*text, path.string(), path.parent_path(), overrides);
-}
-
 LoadedCase load_case(const std::filesystem::path& path, const std::vector<std::string>& overrides,
-                     double D_over_dx) {
+                     std::optional<double> D_over_dx) {
   const std::optional<std::string> text = read_whole_file(path.string());
   if (!text)
     throw InputError(path.string() + ": cannot open the case file");

@@ -7,6 +7,7 @@
 #include "base/input_error.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,12 +30,11 @@ void set_default_background_pressure(LoadedCase& loaded, double value, const std
 
 // overrides are "dotted.key=VALUE" strings, VALUE in TOML syntax (bare words are
 // taken as strings). Throws InputError naming the file, key or override.
+// D_over_dx, when given: the resolution as a command computed it (convergence, the
+// benchmark), set as resolution.D_over_dx after the overrides, not parsed from a string.
 LoadedCase load_case(const std::filesystem::path& path,
-                     const std::vector<std::string>& overrides = {});
-// The same at the resolution D_over_dx (resolution.D_over_dx, set after the overrides), as
-// a command computed it (convergence, the benchmark).
-LoadedCase load_case(const std::filesystem::path& path, const std::vector<std::string>& overrides,
-                     double D_over_dx);
+                     const std::vector<std::string>& overrides = {},
+                     std::optional<double> D_over_dx = std::nullopt);
 LoadedCase load_case_text(const std::string& text, const std::string& source,
                           const std::filesystem::path& directory,
                           const std::vector<std::string>& overrides = {});

@@ -137,12 +137,11 @@ void Simulation::evaluate(double t, const std::vector<double>& y_flat,
   compute_density_gradient(scheme_, grid_, y.rho, fields_, ghost_points, ghosts_,
                            &neighbour_lists_);
   // The halo's, from their owners, for the right-hand side.
-  std::vector<double*> shared = {fields_.density_gradient[0].data(),
-                                 fields_.density_gradient[1].data()};
+  halo_fields_.assign({fields_.density_gradient[0].data(), fields_.density_gradient[1].data()});
   if (scheme_.shifting != Shifting::none)
-    shared.insert(shared.end(),
-                  {fields_.shift_velocity[0].data(), fields_.shift_velocity[1].data()});
-  exchange_->share_halo(shared);
+    halo_fields_.insert(halo_fields_.end(),
+                        {fields_.shift_velocity[0].data(), fields_.shift_velocity[1].data()});
+  exchange_->share_halo(halo_fields_);
   phases_.density_gradient += clock.lap();
   const HomeTiles home{points_.home_tile, exchange_->tiles()};
   const std::size_t slots = fluid_rhs_slots(solids_.size());

@@ -275,7 +275,9 @@ private:
   NeighbourLists neighbour_lists_; // found by the density gradient, read by the RHS
   RungeKutta4 rk_;
   std::shared_ptr<StageExchange> exchange_; // never null: one process's is a SerialExchange
-  StagePoints points_;                      // the points of the last evaluated stage
+  std::vector<double*>
+      halo_fields_;    // the fields a stage shares with the halo (no allocation a stage)
+  StagePoints points_; // the points of the last evaluated stage
   Energies initial_;
   double t_ = 0.0;
   long step_ = 0;
