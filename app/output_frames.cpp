@@ -12,7 +12,7 @@ io::ParticleFrame particle_frame(Simulation& sim, bool with_ghosts) {
   const StateView<const double> y = sim.state();
   io::ParticleFrame frame;
   frame.time = sim.time();
-  frame.compression = io::vtu_compression_named(sim.case_data().output.vtu_compression);
+  frame.compression = sim.case_data().output.vtu_compression;
   auto add = [&frame](double x, double yy, int type, int solid, double p, double rho, double ux,
                       double uy, double w, double m, double V, int nb, double ks, double mx,
                       double my, double nx, double ny, double bx, double by) {
@@ -53,7 +53,7 @@ io::ParticleFrame particle_frame(Simulation& sim, bool with_ghosts) {
 io::TrackerFrame tracker_frame(const Simulation& sim) {
   io::TrackerFrame frame;
   frame.time = sim.time();
-  frame.compression = io::vtu_compression_named(sim.case_data().output.vtu_compression);
+  frame.compression = sim.case_data().output.vtu_compression;
   const Domain& domain = sim.case_data().domain;
   const StateView<const double> y = sim.state();
   const std::size_t m = sim.tracker_count();
@@ -70,7 +70,7 @@ io::TrackerFrame tracker_frame(const Simulation& sim) {
 io::OutlineFrame outline_frame(const Simulation& sim) {
   io::OutlineFrame frame;
   frame.time = sim.time();
-  frame.compression = io::vtu_compression_named(sim.case_data().output.vtu_compression);
+  frame.compression = sim.case_data().output.vtu_compression;
   const std::vector<RigidState> states = sim.solid_states();
   for (std::size_t k = 0; k < sim.solids().size(); ++k) {
     const Solid& s = sim.solids()[k];

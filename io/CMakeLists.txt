@@ -21,7 +21,6 @@ add_library(deltasph_io
   checkpoint_file.cpp
   ledger_h5.cpp
   probe_output.cpp
-  vtu_compression.cpp
   hdf5_support.cpp)
 include(vtk_output.cmake)
 target_sources(deltasph_io PRIVATE ${DELTASPH_VTK_OUTPUT_SOURCES})

@@ -8,7 +8,6 @@
 #include "default_case.hpp"
 #include "motion_table.hpp"
 #include "resolved_case.hpp"
-#include "vtu_compression.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -424,12 +423,8 @@ Case read_case(CaseReader& in, const std::filesystem::path& directory) {
     in.fail("render.size", "must be two pixel counts between 16 and 16384");
   c.render.width = static_cast<int>(size[0]);
   c.render.height = static_cast<int>(size[1]);
-  c.output.vtu_compression = in.text("output.vtu_compression");
-  try {
-    vtu_compression_named(c.output.vtu_compression);
-  } catch (const std::invalid_argument& e) {
-    in.fail("output.vtu_compression", e.what());
-  }
+  c.output.vtu_compression =
+      named_choice(in, "output.vtu_compression", vtu_compressions(), "compression");
   c.render.fields = in.text_list("render.fields");
   for (const std::string& f : c.render.fields)
     if (f != "trackers" && f != "vorticity" && f != "pressure")

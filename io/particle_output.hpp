@@ -2,7 +2,7 @@
 // Plain data in, files out: no VTK type appears here, only in particle_output.cpp.
 #pragma once
 
-#include "vtu_compression.hpp"
+#include "base/vtu_compression.hpp"
 
 #include <array>
 #include <string>

@@ -10,6 +10,7 @@
 #include "domain.hpp"
 #include "fluid/shifting.hpp"
 #include "open_sides/open_boundary.hpp"
+#include "vtu_compression.hpp"
 
 #include <string>
 #include <vector>
@@ -80,10 +81,9 @@ struct Case {
     std::vector<std::string> fields = {"trackers", "vorticity"}; // trackers, vorticity, pressure
   } render;
 
-  // output.vtu_compression: the .vtu frames' compression by name, zlib, lz4, lzma or none
-  // (io/vtu_compression.hpp; checked by the case reader).
+  // output.vtu_compression: the .vtu frames' compression (vtu_compression.hpp).
   struct Output {
-    std::string vtu_compression = "zlib";
+    VtuCompression vtu_compression = VtuCompression::zlib;
   } output;
 
   // The window of the force statistics (force_statistics.hpp) [s]; the loader's

@@ -81,7 +81,8 @@ std::map<std::string, std::function<std::string()>> struct_defaults() {
       {"time.ledger_every_steps", [=] { return std::to_string(c.time.ledger_every_steps); }},
       {"trackers.bands", [=] { return std::to_string(c.trackers.bands); }},
       {"render.enabled", [=] { return boolean(c.render.enabled); }},
-      {"output.vtu_compression", [=] { return text(c.output.vtu_compression); }},
+      {"output.vtu_compression",
+       [=] { return text(name_of(vtu_compressions(), c.output.vtu_compression)); }},
       {"render.size", [=] { return pair(c.render.width, c.render.height); }},
       {"render.fields",
        [=] {

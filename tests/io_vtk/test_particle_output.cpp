@@ -202,16 +202,16 @@ TEST_CASE("a .vtu read back with VTK's reader gives exactly the particle arrays 
   CHECK(head.find("<AppendedData encoding=\"raw\">") != std::string::npos);
 
   // Each compression the case may name is the file's, and reads back to the same values.
-  const std::vector<std::pair<VtuCompression, std::string>> compressors = {
-      {VtuCompression::lz4, "compressor=\"vtkLZ4DataCompressor\""},
-      {VtuCompression::lzma, "compressor=\"vtkLZMADataCompressor\""},
-      {VtuCompression::none, ""}};
+  const std::vector<std::pair<dsph::VtuCompression, std::string>> compressors = {
+      {dsph::VtuCompression::lz4, "compressor=\"vtkLZ4DataCompressor\""},
+      {dsph::VtuCompression::lzma, "compressor=\"vtkLZMADataCompressor\""},
+      {dsph::VtuCompression::none, ""}};
   for (const auto& [compression, header] : compressors) {
     ParticleFrame other = frame;
     other.compression = compression;
     write_vtu(other, file);
     const std::string text = read_text(file).substr(0, 4096);
-    INFO(vtu_compression_names()[static_cast<std::size_t>(compression)]);
+    INFO(dsph::name_of(dsph::vtu_compressions(), compression));
     if (header.empty())
       CHECK(text.find("compressor=") == std::string::npos);
     else
