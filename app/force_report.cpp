@@ -1,6 +1,7 @@
 // Printing the force statistics: one line for the window, one per body.
 #include "force_report.hpp"
 
+#include "geometry/scene.hpp"
 #include "ledger_plots.hpp"
 #include "surface_output.hpp"
 
@@ -30,7 +31,44 @@ std::vector<AcousticMode> modes_of(const Case& c, const LedgerHistory& forces) {
   Solid body;
   body.motion = c.bodies.front().motion;
   const Vec lift = lift_direction(body, c);
-  return tank_acoustic_modes(c, nyquist, std::abs(lift[0]) > std::abs(lift[1]) ? 0 : 1);
+  const int across = std::abs(lift[0]) > std::abs(lift[1]) ? 0 : 1;
+  // A body oscillating in line sounds the tank along its motion too, and its lift picks
+  // that up (the Dütsch cylinder at D/dx = 16: a lift tone at 0.346 Hz, the mode c0/2L
+  // along the motion at 0.357 Hz): then the modes along either axis.
+  for (const Case::Body& b : c.bodies)
+    if (b.motion.law == MotionLawKind::harmonic)
+      return tank_acoustic_modes(c, nyquist, -1);
+  return tank_acoustic_modes(c, nyquist, across);
+}
+
+// Morison's coefficients of each body on the harmonic law, from Cd = Cd_p + Cd_v and the
+// law's velocity and acceleration along the drag direction at the rows in the window.
+void fit_morison(const Case& c, const LedgerHistory& forces, ForceStatistics& f) {
+  for (std::size_t k = 0; k < c.bodies.size() && k < f.bodies.size(); ++k) {
+    const Case::Body& b = c.bodies[k];
+    if (b.motion.law != MotionLawKind::harmonic)
+      continue;
+    Solid body;
+    body.motion = b.motion;
+    const Vec e = drag_direction(body, c);
+    const auto column = [&](const std::string& name) {
+      for (std::size_t j = 0; j < forces.columns.size(); ++j)
+        if (forces.columns[j] == f.bodies[k].body + ":" + name)
+          return j;
+      throw std::invalid_argument("forces: no column '" + f.bodies[k].body + ":" + name + "'");
+    };
+    const std::size_t cd_p = column("Cd_p"), cd_v = column("Cd_v");
+    std::vector<double> Cd, u, dudt;
+    for (const std::vector<double>& row : forces.rows)
+      if (row[0] >= f.t0 && row[0] <= f.t1) {
+        const RigidState s = rigid_state(b.motion, row[0]);
+        Cd.push_back(row[cd_p] + row[cd_v]);
+        u.push_back(s.velocity.dot(e));
+        dudt.push_back(s.acceleration.dot(e));
+      }
+    const double area = outline_area(geometry::load_outline(b.shape));
+    f.bodies[k].morison = morison_fit(Cd, u, dudt, c.reference.U, c.reference.L, area);
+  }
 }
 
 } // namespace
@@ -49,6 +87,7 @@ std::optional<ForceStatistics> report_forces(const Case& c, const LedgerHistory&
     std::printf("forces: no statistics: %s (set [analysis] window)\n", e.what());
     return std::nullopt;
   }
+  fit_morison(c, forces, f);
   std::printf("forces over t in [%.6g, %.6g] s (%ld samples; frequency resolution %.4g Hz, "
               "Strouhal %.4g):\n",
               f.t0, f.t1, f.samples, f.frequency_resolution, f.strouhal_resolution);
@@ -71,6 +110,9 @@ std::optional<ForceStatistics> report_forces(const Case& c, const LedgerHistory&
                   b.peak.frequency, b.peak.amplitude, b.peak_mode.c_str());
     else if (std::isfinite(b.peak.frequency) && !std::isfinite(b.frequency))
       std::printf(" (strongest tone %.4g Hz, amplitude %.4g)", b.peak.frequency, b.peak.amplitude);
+    if (b.morison)
+      std::printf("; Morison (in line, fluid at rest): Cd %.4g, Ci %.4g (misfit %.3g)",
+                  b.morison->Cd, b.morison->Ci, b.morison->misfit);
     std::printf("\n");
   }
   return f;

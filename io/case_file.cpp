@@ -149,6 +149,8 @@ MotionLaw read_motion(CaseReader& in, const std::string& p, const Case& c,
                                   : erf_default_sigma(c.reference.L, c.reference.U);
     m.t0 = in.has(p + "t0") ? in.real(p + "t0") : erf_default_t0(m.sigma);
   }
+  if (m.law == MotionLawKind::harmonic)
+    m.period = in.real(p + "period");
   if (m.law == MotionLawKind::table) {
     const std::string file = resolve(directory, in.text(p + "file")).string();
     m.table = read_motion_table(file);

@@ -113,7 +113,8 @@ const std::vector<KeySpec>& case_schema() {
       {"body.scale", T::real, "1.0", "-", "scale of polygon and STL coordinates"},
       {"body.slice_z", T::real, "0.0", "m", "STL: the cutting plane z = slice_z"},
       // [body.motion]: the prescribed rigid motion of each body.
-      {"body.motion.law", T::text, "\"fixed\"", "", "fixed, ramp, ramp_brake, erf or table"},
+      {"body.motion.law", T::text, "\"fixed\"", "",
+       "fixed, ramp, ramp_brake, erf, table or harmonic"},
       {"body.motion.velocity", T::vec2, "[0.0, 0.0]", "m/s", "cruise velocity U"},
       {"body.motion.omega", T::real, "0.0", "rad/s", "cruise angular velocity"},
       {"body.motion.t_ramp", T::real, "1.0", "s", "ramp, ramp_brake: duration of the start"},
@@ -122,6 +123,7 @@ const std::vector<KeySpec>& case_schema() {
       {"body.motion.sigma", T::real, nullptr, "s", "erf: width (default 0.2 L / U)"},
       {"body.motion.t0", T::real, nullptr, "s", "erf: centre (default sigma sqrt(ln 1000))"},
       {"body.motion.file", T::text, nullptr, "", "table: rows t ux uy [omega]"},
+      {"body.motion.period", T::real, nullptr, "s", "harmonic: period T of U sin(2 pi t / T)"},
   };
   return schema;
 }

@@ -28,7 +28,7 @@ nlohmann::ordered_json force_statistics_json(const ForceStatistics& f) {
   j["frequency_resolution_Hz"] = f.frequency_resolution;
   j["strouhal_resolution"] = f.strouhal_resolution;
   nlohmann::ordered_json bodies = nlohmann::ordered_json::object();
-  for (const BodyForceStatistics& b : f.bodies)
+  for (const BodyForceStatistics& b : f.bodies) {
     bodies[b.body] = {
         {"Cd", statistics_json(b.Cd)},
         {"Cd_p", statistics_json(b.Cd_p)},
@@ -43,6 +43,12 @@ nlohmann::ordered_json force_statistics_json(const ForceStatistics& f) {
           {"amplitude", b.peak.amplitude},
           {"acoustic_mode", b.peak_mode.empty() ? nlohmann::ordered_json(nullptr)
                                                 : nlohmann::ordered_json(b.peak_mode)}}}};
+    if (b.morison)
+      bodies[b.body]["morison"] = {{"Cd", b.morison->Cd},
+                                   {"Ci", b.morison->Ci},
+                                   {"misfit", b.morison->misfit},
+                                   {"samples", b.morison->samples}};
+  }
   j["bodies"] = bodies;
   return j;
 }

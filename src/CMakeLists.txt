@@ -34,6 +34,7 @@ add_library(deltasph_core
   # readings/: probes, surface stress, force statistics, trackers, convergence orders
   readings/acoustic_modes.cpp
   readings/force_statistics.cpp
+  readings/morison.cpp
   readings/probe_readings.cpp
   readings/probes.cpp
   readings/surface_stress.cpp

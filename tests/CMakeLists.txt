@@ -18,6 +18,7 @@ add_executable(core_tests
   test_ghost_density.cpp
   test_body_clearance.cpp
   test_force_statistics.cpp
+  test_morison.cpp
   test_surface_stress.cpp
   test_instruction_sets.cpp
   test_wall_transport.cpp

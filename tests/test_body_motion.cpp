@@ -83,6 +83,16 @@ MotionLaw erf_law() {
   return law;
 }
 
+// KC = U T / D = 5 for D = 1 m (Dutsch et al. 1998's in-line oscillation), turning too.
+MotionLaw harmonic_law() {
+  MotionLaw law;
+  law.law = MotionLawKind::harmonic;
+  law.velocity = Vec(1.0, 0.0);
+  law.omega = 0.4;
+  law.period = 5.0;
+  return law;
+}
+
 // Starts after t = 0, so the first row's constant velocity is integrated from 0 to 0.5 s.
 MotionLaw table_law() {
   MotionLaw law;
@@ -95,12 +105,12 @@ MotionLaw table_law() {
 
 TEST_CASE("The law names come from one table and unknown names list the known ones") {
   CHECK(motion_law_names() ==
-        std::vector<std::string>{"fixed", "ramp", "ramp_brake", "erf", "table"});
+        std::vector<std::string>{"fixed", "ramp", "ramp_brake", "erf", "table", "harmonic"});
   for (const std::string& name : motion_law_names())
     CHECK(motion_law_name(motion_law_from_name(name)) == name);
   CHECK_THROWS_WITH(motion_law_from_name("linear"),
                     Catch::Contains("'linear'") &&
-                        Catch::Contains("fixed, ramp, ramp_brake, erf, table"));
+                        Catch::Contains("fixed, ramp, ramp_brake, erf, table, harmonic"));
 }
 
 TEST_CASE("Fixed: at rest by default, or turning at the constant omega from t = 0") {
@@ -228,6 +238,11 @@ TEST_CASE("Invalid ramp and ramp-brake times, erf widths and tables are refused"
   MotionLaw erf = erf_law();
   erf.sigma = 0;
   refused(erf, "sigma > 0");
+  MotionLaw harmonic = harmonic_law();
+  harmonic.period = 0;
+  refused(harmonic, "period > 0");
+  harmonic.period = std::nan("");
+  refused(harmonic, "period = nan is not a finite number");
   MotionLaw table = table_law();
   table.table[2].t = 1.5;
   refused(table, "strictly increasing");
@@ -266,6 +281,28 @@ TEST_CASE("Erf: the benchmark start reaches U, starting from rest with a small a
     const RigidState s = rigid_state(law, t);
     CHECK(s.angle / law.omega == Approx(s.position.x() / U).epsilon(1e-14));
   }
+}
+
+TEST_CASE("Harmonic: from rest, swinging with the amplitude U T / 2 pi about c(0) + U T / 2 pi") {
+  const MotionLaw law = harmonic_law();
+  const double U = 1.0, T = 5.0, A = U * T / (2 * M_PI);
+  check_derivatives(law, sample_times(2 * T, {}), U, law.omega, T / (2 * M_PI));
+  const RigidState start = rigid_state(law, 0.0);
+  CHECK(start.position.norm() == 0.0);
+  CHECK(start.velocity.norm() == 0.0);
+  CHECK(start.acceleration.x() == Approx(2 * M_PI * U / T).epsilon(1e-15));
+  // Half a period on, at rest at the far end, 2A away; back at the start after each period.
+  const RigidState half = rigid_state(law, 0.5 * T);
+  CHECK(half.position.x() == Approx(2 * A).epsilon(1e-15));
+  CHECK(std::abs(half.velocity.x()) <= 1e-15);
+  CHECK(rigid_state(law, 0.25 * T).velocity.x() == Approx(U).epsilon(1e-15));
+  CHECK(rigid_state(law, 0.25 * T).position.x() == Approx(A).epsilon(1e-15));
+  for (int n : {1, 2, 7})
+    CHECK(std::abs(rigid_state(law, n * T).position.x()) <= 1e-13 * A);
+  CHECK(rigid_state(law, 0.3 * T).position.y() == 0.0);
+  // Omega swings with the same factor.
+  const RigidState s = rigid_state(law, 0.3 * T);
+  CHECK(s.angle / law.omega == Approx(s.position.x() / U).epsilon(1e-14));
 }
 
 TEST_CASE("Table: linear velocity, exact integral from t = 0, slopes as accelerations") {
@@ -354,7 +391,7 @@ TEST_CASE("A material point of a translating and turning body moves as c(t) + R(
   MotionLaw fixed_turning;
   fixed_turning.omega = 2.0;
   for (const MotionLaw& law :
-       {ramp_law(), ramp_brake_law(), erf_law(), table_law(), fixed_turning}) {
+       {ramp_law(), ramp_brake_law(), erf_law(), harmonic_law(), table_law(), fixed_turning}) {
     INFO("law " << motion_law_name(law.law));
     for (double t : {0.13, 0.35, 0.61, 0.9, 1.37, 1.8, 2.2}) {
       INFO("t = " << t);

@@ -15,7 +15,7 @@ namespace {
 constexpr double pi = 3.14159265358979323846;
 
 // The law's names, in MotionLawKind order.
-const char* const law_names[] = {"fixed", "ramp", "ramp_brake", "erf", "table"};
+const char* const law_names[] = {"fixed", "ramp", "ramp_brake", "erf", "table", "harmonic"};
 
 // f(t), its derivative f'(t) [1/s] and its integral from 0, F(t) = int_0^t f [s].
 struct SpeedFactor {
@@ -80,6 +80,12 @@ SpeedFactor erf_factor(double t, double sigma, double t0) {
   s.rate = std::exp(-x * x) / (sigma * std::sqrt(pi));
   s.integral = 0.5 * (sigma * (G(x) - G(x0)) + t * erf_x0);
   return s;
+}
+
+// f = sin(w t), w = 2 pi / T: f' = w cos(w t), int_0^t f = (1 - cos(w t)) / w.
+SpeedFactor harmonic_factor(double t, double period) {
+  const double w = 2.0 * pi / period;
+  return {std::sin(w * t), w * std::cos(w * t), (1.0 - std::cos(w * t)) / w};
 }
 
 Vec row_velocity(const MotionTableRow& r) {
@@ -151,6 +157,8 @@ SpeedFactor speed_factor(const MotionLaw& law, double t) {
     return ramp_brake_factor(t, law.t_ramp, law.t_brake_start, law.t_stop);
   case MotionLawKind::erf:
     return erf_factor(t, law.sigma, law.t0);
+  case MotionLawKind::harmonic:
+    return harmonic_factor(t, law.period);
   case MotionLawKind::fixed:
   case MotionLawKind::table:
     break;
@@ -205,6 +213,12 @@ void check_motion_law(const MotionLaw& law) {
     if (!(law.sigma > 0))
       throw std::invalid_argument("motion law 'erf' needs sigma > 0, but sigma = " +
                                   number(law.sigma));
+    break;
+  case MotionLawKind::harmonic:
+    require_finite(law.period, "period", name);
+    if (!(law.period > 0))
+      throw std::invalid_argument("motion law 'harmonic' needs period > 0, but period = " +
+                                  number(law.period));
     break;
   case MotionLawKind::fixed:
   case MotionLawKind::table:

@@ -33,6 +33,10 @@ namespace dsph {
 //               interpolated linearly in t, the first row's values before the first row and
 //               the last row's after the last. The law's `velocity` and `omega` are not used
 //               (a case may still give `velocity` for the direction of Cd and Cl).
+//   harmonic:   f = sin(2 pi t / T): an oscillation from rest at t = 0 of velocity amplitude
+//               |U| along U (and Omega), the position c(0) + U T (1 - cos(2 pi t / T)) / 2 pi
+//               swinging about c(0) + U T / 2 pi with the amplitude A = |U| T / 2 pi, so
+//               KC = |U| T / L = 2 pi A / L. Needs T = period > 0.
 //
 // Position and angle are the exact integrals of v and omega from t = 0 (for the table, of the
 // piecewise-linear velocity, the constant first value included when the table starts after
@@ -40,7 +44,7 @@ namespace dsph {
 // [t_k, t_k+1) holding t, zero outside the table). Before t = 0, which no run reaches, the
 // ramp laws are at rest and the others follow their formulas, so the kinematics stay
 // differentiable across t = 0 wherever the law is.
-enum class MotionLawKind { fixed, ramp, ramp_brake, erf, table };
+enum class MotionLawKind { fixed, ramp, ramp_brake, erf, table, harmonic };
 
 struct MotionTableRow {
   double t, ux, uy, omega; // [s], [m/s], [m/s], [rad/s]
@@ -53,6 +57,7 @@ struct MotionLaw {
   double omega = 0;                                 // Omega [rad/s], the cruise angular velocity
   double t_ramp = 1, t_brake_start = 0, t_stop = 0; // [s]
   double sigma = 0, t0 = 0;                         // erf law [s]
+  double period = 0;                                // harmonic law, T [s]
   std::vector<MotionTableRow> table;                // table law, t strictly increasing
 };
 
@@ -85,7 +90,7 @@ Vec point_acceleration(const RigidState& s, const Vec& world_offset);
 Vec rotate(double angle, const Vec& v);
 
 // The one table of law names, in MotionLawKind order: {"fixed", "ramp", "ramp_brake", "erf",
-// "table"}.
+// "table", "harmonic"}.
 std::vector<std::string> motion_law_names();
 std::string motion_law_name(MotionLawKind law);
 // Throws std::invalid_argument listing the known names for an unknown one.

@@ -6,6 +6,16 @@
 
 namespace dsph {
 
+double outline_area(const std::vector<Vec>& outline) {
+  double twice = 0.0;
+  for (std::size_t k = 0; k < outline.size(); ++k) {
+    const Vec& a = outline[k];
+    const Vec& b = outline[(k + 1) % outline.size()];
+    twice += a.x() * b.y() - b.x() * a.y();
+  }
+  return 0.5 * twice;
+}
+
 bool inside_outline(const Solid& s, const RigidState& state, const Vec& x) {
   if (s.outline.size() < 3)
     return false;

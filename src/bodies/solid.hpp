@@ -33,6 +33,9 @@ struct Solid {
   bool is_walls() const { return outline.empty(); }
 };
 
+// The area a closed outline encloses (the shoelace sum; > 0 counter-clockwise) [m^2].
+double outline_area(const std::vector<Vec>& outline);
+
 // Whether the world point x lies inside the solid's outline at the given rigid state.
 bool inside_outline(const Solid& s, const RigidState& state, const Vec& x);
 // The point of the solid's outline nearest to the world point x, in world coordinates.

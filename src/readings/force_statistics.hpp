@@ -12,8 +12,10 @@
 #pragma once
 
 #include "acoustic_modes.hpp"
+#include "morison.hpp"
 
 #include <limits>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -47,6 +49,9 @@ struct BodyForceStatistics {
   double frequency = std::numeric_limits<double>::quiet_NaN();
   double strouhal = std::numeric_limits<double>::quiet_NaN();
   double shedding_amplitude = 0.0;
+  // For a body on the harmonic law (oscillating in line): Morison's coefficients over the
+  // window (morison.hpp); the caller fills it, knowing the motion and the body's area.
+  std::optional<MorisonFit> morison;
 };
 
 struct ForceStatistics {

@@ -1,5 +1,6 @@
 // Outlines as load_outline gives them: the polygon text format, the STL cut (ASCII and
 // binary), the normal form (CCW, fixed first vertex) and the placement in the world.
+#include "bodies/solid.hpp"
 #include "helpers.hpp"
 
 #include <catch2/catch.hpp>
@@ -9,14 +10,9 @@ using dsph::geometry::load_outline;
 
 namespace {
 
+// The shoelace sum, > 0 counter-clockwise.
 double signed_area(const std::vector<Vec>& v) {
-  double twice = 0;
-  for (std::size_t k = 0; k < v.size(); ++k) {
-    const Vec& a = v[k];
-    const Vec& b = v[(k + 1) % v.size()];
-    twice += a.x() * b.y() - a.y() * b.x();
-  }
-  return 0.5 * twice;
+  return dsph::outline_area(v);
 }
 
 const std::vector<Vec> kUnitSquare = {Vec(-0.5, -0.5), Vec(0.5, -0.5), Vec(0.5, 0.5),

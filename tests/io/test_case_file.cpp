@@ -139,11 +139,19 @@ TEST_CASE("Viscous extensions and motion laws are chosen by name from their tabl
   CHECK(c.data.bodies[0].motion.t_stop == 3.0);
   CHECK(c.resolved_toml.find("[body.motion]") != std::string::npos);
   CHECK(load(c.resolved_toml).data.bodies[0].motion.t_brake_start == 2.0);
-  refused(body, "known: fixed, ramp, ramp_brake, erf, table", {"body[0].motion.law=jump"});
+  refused(body, "known: fixed, ramp, ramp_brake, erf, table, harmonic",
+          {"body[0].motion.law=jump"});
   refused(body, "t_stop", {"body[0].motion.t_stop=1.0"});
   const LoadedCase erf = load(body, {"body[0].motion.law=erf"});
   CHECK(erf.data.bodies[0].motion.sigma == Approx(0.2));
   CHECK(erf.data.bodies[0].motion.t0 == Approx(0.2 * std::sqrt(std::log(1000.0))));
+  const std::vector<std::string> harmonic{"body[0].motion.law=harmonic"};
+  refused(body, "key 'body[0].motion.period': missing", harmonic);
+  refused(body, "period > 0", {"body[0].motion.law=harmonic", "body[0].motion.period=-1.0"});
+  const LoadedCase swinging =
+      load(body, {"body[0].motion.law=harmonic", "body[0].motion.period=5.0"});
+  CHECK(swinging.data.bodies[0].motion.period == 5.0);
+  CHECK(load(swinging.resolved_toml).data.bodies[0].motion.period == 5.0);
 }
 
 TEST_CASE("Render keys: size, fields chosen from the known pictures") {
