@@ -1,6 +1,7 @@
 // The forces of a convergence study, from each resolution's forces.csv.
 #include "force_convergence.hpp"
 
+#include "force_report.hpp"
 #include "io/csv_table.hpp"
 #include "readings/force_statistics.hpp"
 #include "render/chart.hpp"
@@ -11,6 +12,15 @@
 
 namespace dsph::app {
 
+std::vector<std::string> convergence_coefficients(const Case::Body& b) {
+  std::vector<std::string> q{"Cd_p", "Cd_v", "Cd", "Cl"};
+  if (b.motion.law == MotionLawKind::harmonic) {
+    q.push_back("Cd_Morison");
+    q.push_back("Ci_Morison");
+  }
+  return q;
+}
+
 ForceMeans window_means(const Case& c, double D_over_dx, const std::filesystem::path& run_dir) {
   const std::filesystem::path file = run_dir / "forces.csv";
   const io::CsvRows table = io::read_csv(file);
@@ -20,23 +30,30 @@ ForceMeans window_means(const Case& c, double D_over_dx, const std::filesystem::
   try {
     f = force_statistics(table.columns, table.rows, c.analysis.window_start, c.analysis.window_end,
                          c.reference.U, c.reference.L);
+    fit_morison(c, LedgerHistory{table.columns, table.rows}, f);
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr,
                  "deltasph convergence: warning: no force means at D/dx = %g: %s: %s (set "
                  "[analysis] window)\n",
                  D_over_dx, file.string().c_str(), e.what());
-    m.means.assign(c.bodies.size(), std::vector<double>(4, std::nan("")));
+    for (const Case::Body& b : c.bodies)
+      m.means.emplace_back(convergence_coefficients(b).size(), std::nan(""));
     return m;
   }
-  for (const BodyForceStatistics& b : f.bodies)
+  for (const BodyForceStatistics& b : f.bodies) {
     m.means.push_back({b.Cd_p.mean, b.Cd_v.mean, b.Cd.mean, b.Cl.mean});
+    if (b.morison) {
+      m.means.back().push_back(b.morison->Cd);
+      m.means.back().push_back(b.morison->Ci);
+    }
+  }
   return m;
 }
 
 std::vector<std::string> force_columns(const Case& c) {
   std::vector<std::string> columns;
   for (const Case::Body& b : c.bodies)
-    for (const char* q : convergence_coefficients) {
+    for (const std::string& q : convergence_coefficients(b)) {
       const std::string name = b.shape.name + ":" + q;
       columns.push_back(name);
       columns.push_back("order_" + name);
@@ -74,8 +91,9 @@ void report_force_convergence(const Case& c, const std::vector<ForceMeans>& runs
   std::fprintf(stderr, "deltasph convergence: means over t in [%g, %g] s:\n",
                c.analysis.window_start, c.analysis.window_end);
   for (std::size_t b = 0; b < c.bodies.size(); ++b)
-    for (std::size_t q = 0; q < 4; ++q) {
-      const std::string name = c.bodies[b].shape.name + ":" + convergence_coefficients[q];
+    for (std::size_t q = 0; q < runs.front().means[b].size(); ++q) {
+      const std::string name =
+          c.bodies[b].shape.name + ":" + convergence_coefficients(c.bodies[b])[q];
       std::vector<double> y;
       std::string values;
       for (std::size_t k = 0; k < runs.size(); ++k) {

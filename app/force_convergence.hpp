@@ -1,5 +1,6 @@
 // The forces of a convergence study: each body's mean Cd_p, Cd_v, Cd and Cl over the
-// case's analysis window at each resolution, read back from each run's forces.csv, with
+// case's analysis window at each resolution (and Morison's coefficients of an oscillating
+// one), read back from each run's forces.csv, with
 // the observed order and the Richardson estimate from each three successive resolutions
 // (richardson.hpp), as columns of convergence.csv and as convergence_forces.png.
 #pragma once
@@ -13,10 +14,12 @@
 
 namespace dsph::app {
 
-inline constexpr const char* convergence_coefficients[4] = {"Cd_p", "Cd_v", "Cd", "Cl"};
+// The coefficients followed for a body: the means of Cd_p, Cd_v, Cd and Cl, and for a body
+// on the harmonic law Morison's Cd and Ci over the window ("Cd_Morison", "Ci_Morison").
+std::vector<std::string> convergence_coefficients(const Case::Body& b);
 
-// One resolution's means: means[b][q] for body b and coefficient q of
-// convergence_coefficients.
+// One resolution's figures: means[b][q] for body b and coefficient q of
+// convergence_coefficients(body b).
 struct ForceMeans {
   double D_over_dx = 0.0;
   std::vector<std::vector<double>> means;

@@ -41,8 +41,8 @@ std::vector<AcousticMode> modes_of(const Case& c, const LedgerHistory& forces) {
   return tank_acoustic_modes(c, nyquist, across);
 }
 
-// Morison's coefficients of each body on the harmonic law, from Cd = Cd_p + Cd_v and the
-// law's velocity and acceleration along the drag direction at the rows in the window.
+} // namespace
+
 void fit_morison(const Case& c, const LedgerHistory& forces, ForceStatistics& f) {
   for (std::size_t k = 0; k < c.bodies.size() && k < f.bodies.size(); ++k) {
     const Case::Body& b = c.bodies[k];
@@ -70,8 +70,6 @@ void fit_morison(const Case& c, const LedgerHistory& forces, ForceStatistics& f)
     f.bodies[k].morison = morison_fit(Cd, u, dudt, c.reference.U, c.reference.L, area);
   }
 }
-
-} // namespace
 
 std::optional<ForceStatistics> report_forces(const Case& c, const LedgerHistory& forces,
                                              double window_start, double window_end,

@@ -13,6 +13,11 @@
 
 namespace dsph::app {
 
+// Morison's coefficients (morison.hpp) of each body of `f` on the harmonic law, fitted to
+// Cd = Cd_p + Cd_v of the rows of `forces` in f's window, with the law's velocity and
+// acceleration along the drag direction and the area of the body's outline.
+void fit_morison(const Case& c, const LedgerHistory& forces, ForceStatistics& f);
+
 // Nothing (and a line saying why) when the case has no body or the window holds fewer than
 // 4 rows. png/forces.png is drawn from all rows in either case.
 std::optional<ForceStatistics> report_forces(const Case& c, const LedgerHistory& forces,
