@@ -308,6 +308,13 @@ add_test(NAME "app: Schäfer-Turek 2D-1: c_D within 3 % at D/dx = 10 and 20, c_D
 set_tests_properties("app: Schäfer-Turek 2D-1: c_D within 3 % at D/dx = 10 and 20, c_D and Delta p converge to the benchmark"
                      PROPERTIES PROCESSORS 2 TIMEOUT 1200)
 
+# The in-line oscillating cylinder (KC = 5, Re = 100, D/dx = 16): Morison's inertia
+# coefficient against Dütsch et al. and the linear theory (about 2.5 minutes on 2 cores).
+add_test(NAME "app: the oscillating cylinder's Morison inertia coefficient within 5 % of Dütsch et al. and of Wang's theory"
+         COMMAND bash ${here}/oscillating_cylinder.sh ${app} ${cases}/cylinder_oscillating.toml ${work}/oscillating_cylinder)
+set_tests_properties("app: the oscillating cylinder's Morison inertia coefficient within 5 % of Dütsch et al. and of Wang's theory"
+                     PROPERTIES PROCESSORS 2 TIMEOUT 900)
+
 # A run driven to divergence (the body at 20 U crushes the fluid) exits 2 and keeps
 # its last good checkpoint, which a restart reads, diverging again the same way (exit 2).
 add_test(NAME "app: a diverging run exits 2 and keeps its last good checkpoint"
