@@ -67,7 +67,11 @@ void fit_morison(const Case& c, const LedgerHistory& forces, ForceStatistics& f)
         dudt.push_back(s.acceleration.dot(e));
       }
     const double area = outline_area(geometry::load_outline(b.shape));
-    f.bodies[k].morison = morison_fit(Cd, u, dudt, c.reference.U, c.reference.L, area);
+    try {
+      f.bodies[k].morison = morison_fit(Cd, u, dudt, c.reference.U, c.reference.L, area);
+    } catch (const std::invalid_argument& e) {
+      std::printf("forces: no Morison fit for %s: %s\n", f.bodies[k].body.c_str(), e.what());
+    }
   }
 }
 
