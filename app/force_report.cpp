@@ -143,13 +143,13 @@ std::vector<BodySwing> report_free_bodies(const Case& c, const Simulation& sim,
     for (const DofSwing& d : b.dofs) {
       if (d.dof == "rotation")
         std::printf(" rotation mean %.4g rad, amplitude %.4g rad, rms %.4g, strongest tone %.4g "
-                    "Hz;",
-                    d.value.mean, d.amplitude, d.value.rms, d.tone.frequency);
+                    "Hz, mean rate %.4g rad/s;",
+                    d.value.mean, d.amplitude, d.value.rms, d.tone.frequency, d.mean_velocity);
       else
         std::printf(" %s mean %.4g m, amplitude %.4g m (%.4g L), rms %.4g, strongest tone %.4g "
-                    "Hz;",
+                    "Hz, mean velocity %.4g m/s;",
                     d.dof.c_str(), d.value.mean, d.amplitude, d.amplitude / c.reference.L,
-                    d.value.rms, d.tone.frequency);
+                    d.value.rms, d.tone.frequency, d.mean_velocity);
     }
     std::printf("\n");
   }

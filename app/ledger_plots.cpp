@@ -1,9 +1,10 @@
 // Ledger columns to chart series: time in units of L/U, powers in W/m and energies in
-// J/m (per unit depth of the 2D flow).
+// J/m (per unit depth of the 2D flow); a free body's path and motion in L and U.
 #include "ledger_plots.hpp"
 
 #include "render/chart.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace dsph::app {
@@ -40,7 +41,9 @@ void draw_chart(const Case& c, const std::filesystem::path& png_dir, const std::
   if (lines.empty())
     return;
   std::filesystem::create_directories(png_dir);
-  const int w = c.render.width, h = std::max(c.render.height, c.render.width / 2);
+  // As wide as the pictures, at least 800 px, and no taller than wide (a tall tank's).
+  const int w = std::max(c.render.width, 800);
+  const int h = std::min(std::max(c.render.height, w / 2), w);
   render::render_chart_png((png_dir / file).string(), c.name + ": " + title, x_title, y_title,
                            lines, w, h);
 }
@@ -89,6 +92,41 @@ void draw_force_plot(const Case& c, const LedgerHistory& forces,
     coefficients.push_back(series(body + ": Cl", t, cl));
   }
   draw_chart(c, png_dir, "forces.png", "force coefficients", "coefficient [-]", coefficients);
+}
+
+void draw_free_body_plots(const Case& c, const LedgerHistory& bodies, const LedgerHistory& ledger,
+                          const std::vector<std::string>& names,
+                          const std::filesystem::path& png_dir) {
+  if (!c.render.enabled || bodies.rows.size() < 2)
+    return;
+  const double L = c.reference.L, U = c.reference.U;
+  const std::vector<double> t = scaled_time(c, bodies);
+  const auto scaled = [](std::vector<double> v, double by) {
+    for (double& x : v)
+      x /= by;
+    return v;
+  };
+  for (const std::string& b : names) {
+    const std::vector<double> x = bodies.column(b + ":x"), y = bodies.column(b + ":y");
+    draw_chart(c, png_dir, b + "_path.png", b + "'s path", "y / L [-]",
+               {series("reference point", scaled(x, L), scaled(y, L))}, "x / L [-]");
+    draw_chart(c, png_dir, b + "_motion.png", b + "'s motion", "displacement / L, velocity / U [-]",
+               {series("x - x(0)", t, scaled(change(bodies, b + ":x"), L)),
+                series("y - y(0)", t, scaled(change(bodies, b + ":y"), L)),
+                series("angle [rad]", t, bodies.column(b + ":angle")),
+                series("u", t, scaled(bodies.column(b + ":u"), U)),
+                series("v", t, scaled(bodies.column(b + ":v"), U))});
+    if (ledger.rows.size() < 2)
+      continue;
+    const std::vector<double> tl = scaled_time(c, ledger);
+    std::vector<render::Series> energy;
+    for (const char* name : {"E_K", "E_P", "E_S"})
+      energy.push_back(
+          series(std::string(name) + " - " + name + "(0)", tl, change(ledger, b + ":" + name)));
+    for (const char* name : {"W_fluid", "Q_D", "W_A", "W_drive"})
+      energy.push_back(series(name, tl, ledger.column(b + ":" + name)));
+    draw_chart(c, png_dir, b + "_energy.png", b + "'s energy", "energy [J/m]", energy);
+  }
 }
 
 void draw_probe_plot(const Case& c, const LedgerHistory& probes,

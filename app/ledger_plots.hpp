@@ -7,6 +7,7 @@
 #include "surface_output.hpp"
 
 #include <filesystem>
+#include <string>
 #include <vector>
 
 namespace dsph::app {
@@ -26,6 +27,16 @@ void draw_force_plot(const Case& c, const LedgerHistory& forces,
 // probes.csv). Nothing if rendering is off or no point probe has two samples.
 void draw_probe_plot(const Case& c, const LedgerHistory& probes,
                      const std::filesystem::path& png_dir);
+
+// For each named free body (bodies.csv's and ledger.csv's columns "<body>:..."):
+// png/<body>_path.png, its reference point's path (y against x, in L);
+// png/<body>_motion.png, its displacement from the start in L and its velocity in U
+// against tU/L; png/<body>_energy.png, its ledger (E_K, E_P, E_S less their start,
+// W_fluid, Q_D, W_A, W_drive) against tU/L. Nothing if rendering is off or there are
+// fewer than two rows.
+void draw_free_body_plots(const Case& c, const LedgerHistory& bodies, const LedgerHistory& ledger,
+                          const std::vector<std::string>& names,
+                          const std::filesystem::path& png_dir);
 
 // png/surface_NNNNNN.png (NNNNNN = index): Cp and 10 Cf of each body against the angle from
 // its front stagnation point. Nothing if rendering is off.

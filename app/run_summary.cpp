@@ -68,6 +68,10 @@ void finish_run(RunContext& run, const ProbeWriter& probes,
       report_probes(c, record.probes, c.analysis.window_start, c.analysis.window_end);
   summary.free_bodies =
       report_free_bodies(c, sim, record.bodies, c.analysis.window_start, c.analysis.window_end);
+  std::vector<std::string> free_names;
+  for (const std::size_t k : sim.free_bodies())
+    free_names.push_back(sim.solids()[k].name);
+  draw_free_body_plots(c, record.bodies, record.ledger, free_names, out / "png");
   summary.output_times.plots_s = plots_clock.lap();
   summary.steps = sim.step_index();
   summary.end_time = sim.time();

@@ -27,10 +27,13 @@ bool law_turns(const MotionLaw& m) {
 // gives its density or no inertia; where it turns, its centroid must be its reference point
 // (free_motion.hpp).
 FreeMotion free_motion_of(const Case::Body& b, const std::vector<Vec>& outline,
-                          const std::string& name, double rho0) {
+                          const std::string& name, const Case::Fluid& fluid) {
   FreeMotion f = b.free;
   if (!f.any())
     return f;
+  const double rho0 = fluid.rho0;
+  if (!b.gravity_given)
+    f.gravity = fluid.gravity;
   const std::string body = "body '" + name + "': ";
   const double area = outline_area(outline);
   const double rho_s = b.density > 0 ? b.density : f.mass / area;
@@ -87,7 +90,7 @@ std::vector<dsph::Solid> make_solids(const Case& c, const Scene& scene) {
       s.motion = c.bodies[k].motion;
       for (const Vec& v : g.outline)
         s.outline.push_back(v - g.reference_point);
-      s.free = free_motion_of(c.bodies[k], s.outline, s.name, c.fluid.rho0);
+      s.free = free_motion_of(c.bodies[k], s.outline, s.name, c.fluid);
     }
     s.node_position = g.node_position;
     s.node_normal = g.node_normal;

@@ -142,6 +142,9 @@ const std::vector<KeySpec>& case_schema() {
        "free body: torsion spring to the anchor's angle, per unit span"},
       {"body.motion.torsion_damping", T::real, "0.0", "N s/rad",
        "free body: torsion damper to the anchor's angle, per unit span"},
+      {"body.motion.gravity", T::vec2, nullptr, "m/s^2",
+       "free body: the gravity it feels (default fluid.gravity); settling in a closed tank, "
+       "g (1 - rho0 / rho_s) with fluid.gravity zero gives its buoyancy exactly"},
   };
   return schema;
 }

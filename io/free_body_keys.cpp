@@ -1,4 +1,5 @@
-// A free body's keys: its degrees of freedom, mass or density, inertia, springs and dampers.
+// A free body's keys: its degrees of freedom, mass or density, inertia, springs and dampers,
+// gravity.
 #include "free_body_keys.hpp"
 
 #include <algorithm>
@@ -8,8 +9,8 @@
 namespace dsph::io {
 
 // A free body's keys in [body.motion] (free_motion.hpp): the degrees of freedom, its mass or
-// density, its inertia, springs and dampers. The mass from a density, and an inertia not
-// given, come from the outline (geometry/).
+// density, its inertia, springs and dampers, its own gravity. The mass from a density, and an
+// inertia not given, come from the outline (geometry/).
 void read_free(CaseReader& in, const std::string& p, Case::Body& b) {
   const std::vector<std::string> names = free_dof_names();
   for (const std::string& dof : in.text_list(p + "free")) {
@@ -45,7 +46,7 @@ void read_free(CaseReader& in, const std::string& p, Case::Body& b) {
                               " along it zero");
   }
   if (!b.free.any()) {
-    for (const char* key : {"mass", "density", "inertia"})
+    for (const char* key : {"mass", "density", "inertia", "gravity"})
       if (in.has(p + key))
         in.fail(p + key, "only a free body has one: give body.motion.free (x, y, rotation)");
     return;
@@ -67,6 +68,9 @@ void read_free(CaseReader& in, const std::string& p, Case::Body& b) {
     if (!(std::isfinite(b.free.inertia) && b.free.inertia > 0))
       in.fail(p + "inertia", "must be positive and finite");
   }
+  b.gravity_given = in.has(p + "gravity");
+  if (b.gravity_given)
+    b.free.gravity = in.vec2(p + "gravity");
   try {
     FreeMotion f = b.free;
     if (!in.has(p + "mass"))

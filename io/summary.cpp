@@ -149,7 +149,8 @@ void write_summary(const std::filesystem::path& path, const RunSummary& s) {
                                  {"max", d.value.max},
                                  {"amplitude", d.amplitude},
                                  {"frequency_Hz", number_or_null(d.tone.frequency)},
-                                 {"units", d.dof == "rotation" ? "rad" : "m"}};
+                                 {"mean_velocity", d.mean_velocity},
+                                 {"units", d.dof == "rotation" ? "rad, rad/s" : "m, m/s"}};
     j["free_bodies"] = bodies;
   }
   if (!s.probe_readings.empty())

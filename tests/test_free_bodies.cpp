@@ -135,6 +135,39 @@ TEST_CASE("A body on a spring in fluid swings with its added mass") {
   CHECK(added / (rho * M_PI * R * R) == Approx(1.018).epsilon(0.03));
 }
 
+// A disc twice as dense as the fluid released from rest in a closed tank, inviscid: until the
+// wake matters it falls at a = (rho_s - rho_f) g / (rho_s + C_a rho_f), C_a = 1.018 with the
+// tank's blockage (the added-mass test's figure). The gravity acts on the body alone, reduced
+// by its buoyancy, g (1 - rho_f / rho_s) = 0.5 m/s^2, the fluid's gravity zero: the same
+// motion in an incompressible fluid, and what cases/cylinder_settling.toml does. The mean
+// acceleration over t in [0.1, 0.3] s (c0 = 20: sound crosses the tank and back in 0.2 s).
+// Measured: +1.9 % at D/dx = 10, +0.5 % at 20. With the fluid's own gravity instead (a
+// hydrostatic start) 0.88 of it: the ambient pressure's drag of docs/free_bodies.md.
+TEST_CASE("A heavy disc released from rest falls with its added mass") {
+  const double R = 0.1, rho = 1.0, rho_s = 2.0;
+  Case c = closed_tank(2.0, 2.0 * R / 10);
+  c.fluid.nu = 0.0;
+  c.fluid.c0 = 20.0;
+  c.reference.L = 2.0 * R;
+  Case::Body b = free_circle(Vec(1.0, 1.0), R, {false, true, false}, rho_s * M_PI * R * R);
+  b.free.gravity = Vec(0.0, -1.0 * (1.0 - rho / rho_s));
+  b.gravity_given = true;
+  c.bodies = {b};
+  Simulation sim = make_simulation(c);
+  const auto velocity_at = [&](double t) {
+    while (sim.time() < t - 1e-12)
+      sim.step();
+    return sim.free_body_values()[0][kVy];
+  };
+  const double v0 = velocity_at(0.1), t0 = sim.time();
+  const double v1 = velocity_at(0.3), t1 = sim.time();
+  const double a = -(v1 - v0) / (t1 - t0);
+  const double expected = (rho_s - rho) * 1.0 / (rho_s + 1.018 * rho);
+  WARN("heavy disc released: mean acceleration " << a << " m/s^2 over [0.1, 0.3] s, "
+                                                 << a / expected << " of potential flow's");
+  CHECK(a == Approx(expected).epsilon(0.03));
+}
+
 // A towed disc free in y on a spring and a damper and free to turn on a torsion spring,
 // in fluid under gravity: the body's identity (2) at every stage to round-off, its balance
 // (3) the Runge-Kutta error (halving dt divides its largest value over the rows by 16: the

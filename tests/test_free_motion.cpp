@@ -49,8 +49,8 @@ TEST_CASE("Equation (1) of a free body and its identity (2), term by term") {
   const RigidState s = free_rigid_state(law, f, t, y, {0.0, 0.0, 0.0});
   // The fluid's power from the load at the body's velocity, as eq. (13) sums it.
   load.Pbf = -(load.force.dot(s.velocity) + load.moment * s.omega);
-  const Vec g(0.0, -9.81);
-  const FreeBodyRates r = free_body_rates(law, f, t, y, load, g);
+  f.gravity = Vec(0.0, -9.81);
+  const FreeBodyRates r = free_body_rates(law, f, t, y, load);
   // y: m a = F + m g - k q - c v (the anchor does not move in y); rotation: I alpha = M - k
   // theta - c omega.
   CHECK(r.acceleration[1] == Approx((0.6 + 3.0 * -9.81 - 5.0 * 0.1 - 0.2 * -0.3) / 3.0));
@@ -66,7 +66,7 @@ TEST_CASE("Equation (1) of a free body and its identity (2), term by term") {
   CHECK(r.derivative[kWdrive] == Approx((3.0 * p.acceleration[0] + 0.8) * p.velocity[0]));
   CHECK(std::abs(r.identity_residual) < 1e-14 * r.scale);
   // The energies: kinetic of both directions and the turn, gravity's, the springs'.
-  const FreeBodyEnergies e = free_body_energies(law, f, t, y, g);
+  const FreeBodyEnergies e = free_body_energies(law, f, t, y);
   CHECK(e.E_K == Approx(0.5 * 3.0 * (p.velocity[0] * p.velocity[0] + 0.09) + 0.5 * 0.4 * 2.25));
   CHECK(e.E_P == Approx(3.0 * 9.81 * 0.1));
   CHECK(e.E_S == Approx(0.5 * 5.0 * 0.01 + 0.5 * 0.7 * 0.04));
@@ -86,7 +86,7 @@ TEST_CASE("An anchor that moves works on the body through its spring") {
   y[kQy] = 0.05, y[kVy] = 0.1;
   const double t = 0.3;
   const RigidState a = rigid_state(law, t);
-  const FreeBodyRates r = free_body_rates(law, f, t, y, FluidLoad{}, Vec::Zero());
+  const FreeBodyRates r = free_body_rates(law, f, t, y, FluidLoad{});
   const double spring = -4.0 * (0.05 - a.position[1]) - 0.5 * (0.1 - a.velocity[1]);
   CHECK(r.acceleration[1] == Approx(spring));
   CHECK(r.derivative[kWanchor] == Approx(spring * a.velocity[1]));

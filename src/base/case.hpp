@@ -112,6 +112,7 @@ struct Case {
     FreeMotion free;
     double density = 0.0;
     bool inertia_given = false;
+    bool gravity_given = false; // free.gravity read from body.motion.gravity, else the fluid's
   };
   std::vector<Body> bodies;
 

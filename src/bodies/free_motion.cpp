@@ -61,6 +61,8 @@ void check_free_motion(const FreeMotion& f) {
                                     " spring or damper must be finite and not negative, but it "
                                     "is " +
                                     number(value));
+  if (!(std::isfinite(f.gravity[0]) && std::isfinite(f.gravity[1])))
+    throw std::invalid_argument("gravity: a free body's gravity must be finite");
 }
 
 RigidState free_rigid_state(const MotionLaw& law, const FreeMotion& f, double t,
@@ -82,10 +84,10 @@ RigidState free_rigid_state(const MotionLaw& law, const FreeMotion& f, double t,
 }
 
 FreeBodyRates free_body_rates(const MotionLaw& law, const FreeMotion& f, double t,
-                              const FreeBodyValues& y, const FluidLoad& load, const Vec& gravity) {
+                              const FreeBodyValues& y, const FluidLoad& load) {
   const Anchor A = anchor_at(law, t);
   const std::array<double, free_dof_count> F = {load.force[0], load.force[1], load.moment};
-  const std::array<double, free_dof_count> g = {gravity[0], gravity[1], 0.0};
+  const std::array<double, free_dof_count> g = {f.gravity[0], f.gravity[1], 0.0};
   FreeBodyRates r;
   double dEK = 0, dEP = 0, dES = 0, dQ = 0, dWA = 0, dWdrive = 0;
   for (int d = 0; d < free_dof_count; ++d) {
@@ -122,9 +124,9 @@ FreeBodyRates free_body_rates(const MotionLaw& law, const FreeMotion& f, double 
 }
 
 FreeBodyEnergies free_body_energies(const MotionLaw& law, const FreeMotion& f, double t,
-                                    const FreeBodyValues& y, const Vec& gravity) {
+                                    const FreeBodyValues& y) {
   const Anchor A = anchor_at(law, t);
-  const std::array<double, free_dof_count> g = {gravity[0], gravity[1], 0.0};
+  const std::array<double, free_dof_count> g = {f.gravity[0], f.gravity[1], 0.0};
   FreeBodyEnergies e;
   for (int d = 0; d < free_dof_count; ++d) {
     const double m = dof_mass(f, d);

@@ -9,7 +9,8 @@
 //   m_d q_d'' = F_d + m_d g_d - k_d (q_d - a_d) - c_d (q_d' - a_d')          (1)
 // with m_x = m_y = m, m_rotation = I (about the reference point), F the fluid's force on
 // the body (minus eq. (12)'s force of the body on the fluid), F_rotation its moment, g
-// the fluid's gravity (none along the rotation). The reference point must be the body's
+// the gravity the body feels (the fluid's unless the case gives the body its own; none
+// along the rotation). The reference point must be the body's
 // centroid where the body turns (a free rotation, or a prescribed one), so that (1) holds
 // for each degree of freedom alone.
 //
@@ -47,15 +48,20 @@ struct FreeMotion {
   // Springs k [N/m^2] along x, y and [N m/(m rad)] about the rotation; dampers c
   // [N s/m^2] and [N m s/(m rad)]; each between the degree of freedom and its anchor.
   std::array<double, free_dof_count> stiffness{}, damping{};
+  // g of (1) [m/s^2]. A body settling in a closed tank of fluid at rest may be given
+  // g (1 - rho0 / rho_s) with the fluid's gravity zero: the same motion for an
+  // incompressible fluid, its buoyancy exact instead of from the hydrostatic pressure.
+  Vec gravity = Vec::Zero();
   bool any() const { return free[0] || free[1] || free[2]; }
 };
 
 // The names of the degrees of freedom, in FreeDof order: {"x", "y", "rotation"}.
 std::vector<std::string> free_dof_names();
 
-// Throws std::invalid_argument naming the key (mass, inertia, stiffness, damping) when a
-// free body's mass or moment of inertia is not positive and finite (the inertia only with
-// the rotation free), or a spring or damper is negative or not finite.
+// Throws std::invalid_argument naming the key (mass, inertia, stiffness, damping, gravity)
+// when a free body's mass or moment of inertia is not positive and finite (the inertia only
+// with the rotation free), a spring or damper is negative or not finite, or its gravity is
+// not finite.
 void check_free_motion(const FreeMotion& f);
 
 // What the Runge-Kutta stages advance for one free body: q and q' of each degree of
@@ -98,7 +104,7 @@ struct FreeBodyRates {
   double scale = 0.0; // the largest term of (2), for a relative residual
 };
 FreeBodyRates free_body_rates(const MotionLaw& law, const FreeMotion& f, double t,
-                              const FreeBodyValues& y, const FluidLoad& load, const Vec& gravity);
+                              const FreeBodyValues& y, const FluidLoad& load);
 
 // E_K, E_P and E_S of the body at time t [J/m].
 struct FreeBodyEnergies {
@@ -106,7 +112,7 @@ struct FreeBodyEnergies {
   double total() const { return E_K + E_P + E_S; }
 };
 FreeBodyEnergies free_body_energies(const MotionLaw& law, const FreeMotion& f, double t,
-                                    const FreeBodyValues& y, const Vec& gravity);
+                                    const FreeBodyValues& y);
 
 // The mass and moment of inertia about the body frame's origin of a uniform body of density
 // rho_s [kg/m^3] filling the counter-clockwise outline [kg/m], [kg m^2/m], and its centroid.

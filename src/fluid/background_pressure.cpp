@@ -96,7 +96,8 @@ BackgroundPressure default_background_pressure(const Case& c, const std::vector<
     p.why = why.str();
     return p;
   }
-  why << "0: no body moves through the fluid, so there is no wake to keep out of tension";
+  why << "0: no body's law moves it through the fluid (a free body's own motion is not "
+         "counted), so there is no wake to keep out of tension";
   p.why = why.str();
   return p;
 }

@@ -1,6 +1,7 @@
 // What a free body's path says over a window of time (free_motion.hpp): for each of its
 // free degrees of freedom the mean, the fluctuation, the amplitude (half the range) and the
-// frequency of its strongest tone, read from the rows of bodies.csv.
+// frequency of its strongest tone, and its mean velocity (a settling body's terminal
+// velocity), read from the rows of bodies.csv.
 #pragma once
 
 #include "bodies/free_motion.hpp"
@@ -12,10 +13,11 @@
 namespace dsph {
 
 struct DofSwing {
-  std::string dof;        // "x", "y" or "rotation"
-  SeriesStatistics value; // of the position [m] or the angle [rad]
-  double amplitude = 0.0; // (max - min) / 2, [m] or [rad]
-  Tone tone;              // the strongest tone of value - mean [Hz]
+  std::string dof;            // "x", "y" or "rotation"
+  SeriesStatistics value;     // of the position [m] or the angle [rad]
+  double amplitude = 0.0;     // (max - min) / 2, [m] or [rad]
+  Tone tone;                  // the strongest tone of value - mean [Hz]
+  double mean_velocity = 0.0; // [m/s] or [rad/s]: the mean of u, v or omega
 };
 
 struct BodySwing {
@@ -23,7 +25,8 @@ struct BodySwing {
   std::vector<DofSwing> dofs; // the free ones, in FreeDof order
 };
 
-// From bodies.csv's columns ("t", then "<body>:x", "<body>:y", "<body>:angle", ...) and rows,
+// From bodies.csv's columns ("t", then "<body>:x", "<body>:y", "<body>:angle", ... "<body>:u",
+// "<body>:v", "<body>:omega", ...) and rows,
 // over the rows with t in [t0, t1], for each named body and its free degrees of freedom.
 // Throws std::invalid_argument when a column is missing or fewer than 4 rows lie in the
 // window.

@@ -83,9 +83,8 @@ Simulation::Simulation(const Case& c, FluidParticles particles, std::vector<Soli
   free_acceleration_.assign(free_solids_.size(), {});
   free_rates_.assign(free_solids_.size(), FreeBodyRates{});
   for (const std::size_t k : free_solids_)
-    free_initial_.push_back(free_body_energies(solids_[k].motion, solids_[k].free, 0.0,
-                                               FreeBodyValues{}, scheme_.gravity)
-                                .total());
+    free_initial_.push_back(
+        free_body_energies(solids_[k].motion, solids_[k].free, 0.0, FreeBodyValues{}).total());
   residual_floor_ = 1e-3 * c.fluid.rho0 * std::pow(c.reference.U, 3) * c.reference.L;
   fields_.resize(n); // the density-gradient pass sizes the shift velocity
   initial_ = exchange_->initial_energies(state(), mass_.data(), n, scheme_);
@@ -203,8 +202,7 @@ void Simulation::evaluate(double t, const std::vector<double>& y_flat,
     load.force = -(p.force[k].pressure + p.force[k].viscous);
     load.moment = -p.force[k].moment;
     load.Pbf = p.solid[k].Pbf();
-    free_rates_[b] =
-        free_body_rates(solids_[k].motion, solids_[k].free, t, free[b], load, scheme_.gravity);
+    free_rates_[b] = free_body_rates(solids_[k].motion, solids_[k].free, t, free[b], load);
     // The ghosts' Neumann condition reads the acceleration of the previous step's last stage
     // through a whole step, so that the four stages of a step see one right-hand side.
     if (in_step_ && stage == 3)
@@ -257,7 +255,7 @@ LedgerRow Simulation::make_row(double t, const std::vector<double>& y_flat,
   for (std::size_t b = 0; b < free_solids_.size(); ++b) {
     const Solid& s = solids_[free_solids_[b]];
     const FreeBodyValues& v = free[b];
-    const FreeBodyEnergies e = free_body_energies(s.motion, s.free, t, v, scheme_.gravity);
+    const FreeBodyEnergies e = free_body_energies(s.motion, s.free, t, v);
     FreeBodyLedger L;
     L.E_K = e.E_K, L.E_P = e.E_P, L.E_S = e.E_S;
     L.W_fluid = v[kWfluid], L.Q_D = v[kQdamp], L.W_A = v[kWanchor], L.W_drive = v[kWdrive];

@@ -168,6 +168,11 @@ TEST_CASE("A free body's keys: its degrees of freedom, mass or density, springs,
   CHECK(f.stiffness[1] == 3.0);
   CHECK(f.damping[1] == 0.1);
   CHECK(!c.data.bodies[0].inertia_given);
+  CHECK(!c.data.bodies[0].gravity_given);
+  const LoadedCase settling = load(body, {"body[0].motion.gravity=[0.0, -2.0]"});
+  CHECK(settling.data.bodies[0].gravity_given);
+  CHECK(settling.data.bodies[0].free.gravity == Vec(0.0, -2.0));
+  CHECK(load(settling.resolved_toml).data.bodies[0].free.gravity == Vec(0.0, -2.0));
   const LoadedCase again = load(c.resolved_toml);
   CHECK(again.data.bodies[0].free.free == f.free);
   CHECK(again.data.bodies[0].free.stiffness == f.stiffness);
@@ -187,6 +192,9 @@ TEST_CASE("A free body's keys: its degrees of freedom, mass or density, springs,
   refused(std::string(minimal) + "[[body]]\nshape = \"circle\"\ncenter = [0.5, 0.5]\nradius = 0.1\n"
                                  "[body.motion]\nmass = 1.0\n",
           "key 'body[0].motion.mass': only a free body has one");
+  refused(std::string(minimal) + "[[body]]\nshape = \"circle\"\ncenter = [0.5, 0.5]\nradius = 0.1\n"
+                                 "[body.motion]\ngravity = [0.0, -1.0]\n",
+          "key 'body[0].motion.gravity': only a free body has one");
 }
 
 TEST_CASE("Render keys: size, fields chosen from the known pictures") {
