@@ -11,6 +11,7 @@ add_library(deltasph_geometry
   polygon_shape.cpp  # CGAL: AABB_tree
   scene.cpp
   shape.cpp
+  surface_cells.cpp
   stl_outline.cpp)   # CGAL: STL reader, Surface_mesh, Polygon_mesh_slicer
 target_include_directories(deltasph_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(deltasph_geometry PUBLIC deltasph_core PRIVATE CGAL::CGAL)

@@ -74,6 +74,7 @@ Scene build_scene(const Case& c) {
   spec.domain = c.domain;
   spec.dx = c.resolution.dx;
   spec.h = c.h();
+  spec.surface_cells = c.scheme.surface_cells;
   for (const Case::Body& b : c.bodies)
     spec.bodies.push_back(b.shape);
   return build_scene(spec);
@@ -101,6 +102,7 @@ std::vector<dsph::Solid> make_solids(const Case& c, const Scene& scene) {
     s.sight_normal = g.sight_normal;
     s.sight_plane = g.sight_plane;
     s.two_faces = g.two_faces;
+    s.ghost_share = g.ghost_share;
     solids.push_back(std::move(s));
   }
   return solids;
@@ -121,8 +123,9 @@ RunStart prepare_run(const Case& c) {
   check_motion_clearance(start.solids, c.domain, kernel_clearance(c), start.steps.dt,
                          start.steps.steps); // and the bodies' paths
   check_probes(c, start.solids);
-  start.fluid = initial_particles(c, start.scene.fluid);
+  start.fluid = initial_particles(c, start.scene.fluid, start.scene.fluid_volume);
   std::vector<Vec>().swap(start.scene.fluid);
+  std::vector<double>().swap(start.scene.fluid_volume);
   return start;
 }
 

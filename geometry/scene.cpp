@@ -5,7 +5,9 @@
 #include "lattice.hpp"
 #include "outline.hpp"
 #include "shape.hpp"
+#include "surface_cells.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <set>
@@ -14,6 +16,12 @@
 namespace dsph::geometry {
 
 namespace {
+
+// The depth of the fluid layer that takes a body's share of area (fluid_volumes), in dx.
+const double kSurfaceLayer = std::getenv("DSPH_LAYER") ? std::atof(std::getenv("DSPH_LAYER")) : 1.0;
+const bool kGhostVolume = std::getenv("DSPH_GHOSTVOL") != nullptr;
+const bool kLocal = std::getenv("DSPH_LOCAL") != nullptr;
+const bool kNoVolume = std::getenv("DSPH_NOVOL") != nullptr;
 
 std::string fmt(double v) {
   std::ostringstream s;
@@ -119,6 +127,7 @@ Scene build_scene(const SceneSpec& spec) {
 
   Scene scene;
   std::vector<char> not_fluid(lattice.size(), 0);
+  std::vector<double> point_area(lattice.size(), spec.dx * spec.dx);
   for (std::size_t k = 0; k < shapes.size(); ++k) {
     Solid solid;
     solid.name = bodies[k].name;
@@ -128,6 +137,8 @@ Scene build_scene(const SceneSpec& spec) {
     if (ghosts.size() == 0)
       throw InputError(describe(bodies[k]) + " is too small for dx = " + fmt(spec.dx) +
                        ": no lattice point falls inside it, so it has no ghost particles");
+    if (spec.surface_cells == SurfaceCells::split)
+      solid.ghost_share = split_surface_cells(lattice, not_fluid, *shapes[k], ghosts, point_area);
     store_ghosts(solid, std::move(ghosts));
     store_nodes(solid, shapes[k]->nodes(spec.dx));
     scene.solids.push_back(std::move(solid));
@@ -145,10 +156,13 @@ Scene build_scene(const SceneSpec& spec) {
   }
 
   scene.fluid.reserve(lattice.size());
+  scene.fluid_volume.reserve(lattice.size());
   for (long j = 0; j < lattice.count[1]; ++j)
     for (long i = 0; i < lattice.count[0]; ++i)
-      if (!not_fluid[lattice.flat(i, j)])
+      if (!not_fluid[lattice.flat(i, j)]) {
         scene.fluid.push_back(lattice.point(i, j));
+        scene.fluid_volume.push_back(point_area[lattice.flat(i, j)]);
+      }
   return scene;
 }
 

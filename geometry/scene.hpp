@@ -6,6 +6,7 @@
 #include "base/domain.hpp"
 #include "base/input_error.hpp"
 #include "bodies/body_shape.hpp"
+#include "bodies/surface_cells.hpp"
 
 #include <stdexcept>
 #include <string>
@@ -26,6 +27,8 @@ struct SceneSpec {
   double dx = 0; // lattice spacing
   double h = 0;  // smoothing length; ghost layers reach the support 2h
   std::vector<OutlineSpec> bodies;
+  // The cells the surfaces cut (build_scene(Case) takes the case's scheme.surface_cells).
+  SurfaceCells surface_cells = SurfaceCells::whole;
 };
 
 // One body, or the tank walls (name "walls", always last, present when any axis is not
@@ -54,14 +57,16 @@ struct Solid {
   // Where the fluid sees each ghost from (dsph::Solid::sight_normal; see body_ghosts).
   std::vector<Vec> sight_normal;
   std::vector<double> sight_plane;
-  std::vector<char> two_faces; // see GhostLayer::two_faces
+  std::vector<char> two_faces;     // see GhostLayer::two_faces
+  std::vector<double> ghost_share; // the area each ghost stands for, in dx^2
 
   std::size_t ghost_count() const { return ghost_position.size(); }
 };
 
 struct Scene {
-  std::vector<Vec> fluid;    // lattice points lo + (i + 1/2) dx in the fluid, row by row
-  std::vector<Solid> solids; // the bodies in the order given, then "walls" if any
+  std::vector<Vec> fluid;           // lattice points lo + (i + 1/2) dx in the fluid, row by row
+  std::vector<double> fluid_volume; // the area each stands for (SurfaceCells), in order
+  std::vector<Solid> solids;        // the bodies in the order given, then "walls" if any
 };
 
 // Reads, places and checks one outline: at least 3 distinct vertices, simple, made

@@ -455,6 +455,8 @@ Case read_case(CaseReader& in, const std::filesystem::path& directory) {
       named_choice(in, "scheme.corner_continuity", corner_continuity_laws(), "corner continuity");
   c.scheme.wall_transport =
       named_choice(in, "scheme.wall_transport", wall_transport_laws(), "wall transport");
+  c.scheme.surface_cells =
+      named_choice(in, "scheme.surface_cells", surface_cells_laws(), "surface cells");
 
   for (int a = 0; a < dim; ++a) {
     if (!c.domain.periodic[a])

@@ -42,6 +42,10 @@ const std::vector<KeySpec>& case_schema() {
       {"scheme.wall_transport", T::text, "\"no_penetration\"", "",
        "transport velocity within dx/2 of a surface: no_penetration (its motion into the "
        "surface taken out, the default) or fluid (carried as elsewhere, the paper's)"},
+      {"scheme.surface_cells", T::text, "\"split\"", "",
+       "lattice cells a body's surface cuts: split (the fluid particle and the ghost beside "
+       "the surface stand for the fluid's and the body's parts of them, the default) or whole "
+       "(each stands for dx^2, the paper's)"},
       // [inflow] and [outflow]: open sides of the tank (src/open_sides/open_boundary.hpp).
       {"inflow.side", T::text, nullptr, "",
        "the open side the fluid comes in through: left, right, bottom or top (no inflow if "

@@ -10,7 +10,8 @@ namespace dsph::boundary_test {
 
 inline Simulation make_simulation(const Case& c) {
   const geometry::Scene scene = geometry::build_scene(c);
-  return Simulation(c, initial_particles(c, scene.fluid), geometry::make_solids(c, scene));
+  return Simulation(c, initial_particles(c, scene.fluid, scene.fluid_volume),
+                    geometry::make_solids(c, scene));
 }
 
 // Steps until the time is t (to within half a step).

@@ -78,7 +78,8 @@ TEST_CASE("With the default background pressure the moving cylinder's fluid stay
   Case& c = loaded.data;
   c.fluid.p_background = default_for(c).value;
   const geometry::Scene scene = geometry::build_scene(c);
-  Simulation sim(c, initial_particles(c, scene.fluid), geometry::make_solids(c, scene));
+  Simulation sim(c, initial_particles(c, scene.fluid, scene.fluid_volume),
+                 geometry::make_solids(c, scene));
   double lowest = c.fluid.p_background, most_in_tension = 0.0;
   while (sim.step_index() < sim.time_step().steps) {
     REQUIRE_NOTHROW(sim.step());
@@ -120,7 +121,8 @@ TEST_CASE("A cylinder 0.1 D above the floor, at the resolution where that is 2h,
   Case& c = loaded.data;
   c.fluid.p_background = default_for(c).value;
   const geometry::Scene scene = geometry::build_scene(c);
-  Simulation sim(c, initial_particles(c, scene.fluid), geometry::make_solids(c, scene));
+  Simulation sim(c, initial_particles(c, scene.fluid, scene.fluid_volume),
+                 geometry::make_solids(c, scene));
   double deepest = 0.0;
   while (sim.step_index() < sim.time_step().steps) {
     REQUIRE_NOTHROW(sim.step());

@@ -17,7 +17,8 @@ TEST_CASE("The moving cylinder of the paper runs to tU/D = 18 at D/dx = 20") {
   const Case& c = loaded.data;
   REQUIRE(c.reference.L / c.resolution.dx == Approx(20.0));
   const geometry::Scene scene = geometry::build_scene(c);
-  Simulation sim(c, initial_particles(c, scene.fluid), geometry::make_solids(c, scene));
+  Simulation sim(c, initial_particles(c, scene.fluid, scene.fluid_volume),
+                 geometry::make_solids(c, scene));
   double deepest = 0.0, drag_sum = 0.0;
   long samples = 0;
   // The drag from the surface distributions (surface_stress.hpp) beside eq. (12)'s, at

@@ -234,3 +234,36 @@ TEST_CASE("A run with a free body restored from a snapshot continues bit for bit
   CHECK(std::memcmp(whole.snapshot().state.data(), second.snapshot().state.data(),
                     whole.snapshot().state.size() * sizeof(double)) == 0);
 }
+
+// Issue 38: a body as dense as the fluid, at rest in the hydrostatic tank under the fluid's
+// gravity, free in x, y and rotation, drifts less than 1 % of its size over 2 s. Its weight is
+// rho0 A g; the fluid's push, eq. (12)'s buoyancy, must match it (the buoyancy test above: within
+// 0.5 % once settled). Measured at t = 2 s (D = 0.4 m, g = 1 m/s^2): 1.47 mm (0.37 % of D) at
+// dx = 1/20, 2.09 mm (0.52 %) at 1/40. With every cell whole (the paper's) 16.2 and 13.9 mm: the
+// staircase's 3.45 % more buoyancy. Not met under g = 9.81 m/s^2 (c0 = 31.3 m/s), where the
+// same force error moves it 8.5 and 12.7 mm (2.1 % and 3.2 % of D).
+TEST_CASE("A neutrally buoyant body in the hydrostatic tank stays where it is") {
+  for (double dx : {1.0 / 20, 1.0 / 40}) {
+    Case c;
+    c.domain = Domain{{0.0, 0.0}, {2.0, 1.0}, {false, false}};
+    c.resolution.dx = dx;
+    c.fluid.c0 = 10.0;
+    c.fluid.nu = 0.01;
+    c.fluid.gravity = Vec(0.0, -1.0);
+    c.initial.flow = InitialFlow::hydrostatic;
+    c.time.end = 2.0;
+    const double D = 0.4;
+    Case::Body b = free_circle(Vec(1.0, 0.5), D / 2, {true, true, true}, 1.0);
+    b.density = c.fluid.rho0; // the mass and inertia from the outline
+    b.inertia_given = false;
+    c.bodies = {b};
+    Simulation sim = make_simulation(c);
+    run_to(sim, 2.0);
+    const FreeBodyValues& v = sim.free_body_values()[0];
+    WARN("neutrally buoyant disc D = 0.4 m at dx = " << dx << ", t = 2 s: displacement (" << v[kQx]
+                                                     << ", " << v[kQy] << ") m, angle " << v[kQr]
+                                                     << " rad");
+    CHECK(std::hypot(v[kQx], v[kQy]) < 0.01 * D);
+    CHECK(std::abs(v[kQr]) < 0.01);
+  }
+}

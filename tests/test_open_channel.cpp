@@ -195,7 +195,7 @@ Echo sound_pulse(bool open_right, OutflowTreatment treatment) {
     c.open.outflow = outflow(treatment, 2.0 * 4.0 / c.fluid.c0);
   }
   const geometry::Scene scene = geometry::build_scene(c);
-  FluidParticles fluid = initial_particles(c, scene.fluid);
+  FluidParticles fluid = initial_particles(c, scene.fluid, scene.fluid_volume);
   const double A = 0.01 * c.fluid.rho0 * c.fluid.c0 * c.fluid.c0, w = 0.1;
   for (std::size_t i = 0; i < fluid.size(); ++i) {
     const double p = A * std::exp(-std::pow((fluid.r[0][i] - 2.0) / w, 2));

@@ -34,7 +34,8 @@ Case stirred_tank() {
 // The stirred tank's fluid particles at their lattice points, and a grid over them.
 struct TankPoints {
   Case c = stirred_tank();
-  FluidParticles fluid = initial_particles(c, geometry::build_scene(c).fluid);
+  const geometry::Scene scene = geometry::build_scene(c);
+  FluidParticles fluid = initial_particles(c, scene.fluid, scene.fluid_volume);
   NeighbourGrid grid{c.domain, 2.0 * c.h()};
   PerAxis<const double*> r{fluid.r[0].data(), fluid.r[1].data()};
   TankPoints() { grid.build(r, fluid.size()); }

@@ -73,7 +73,7 @@ std::vector<ShearReading> plate_shear(const StokesPlate& s, double dx, double h_
   solids[0].motion.law = MotionLawKind::ramp;
   solids[0].motion.velocity = Vec(s.U, 0.0);
   solids[0].motion.t_ramp = s.t_ramp;
-  Simulation sim(c, initial_particles(c, scene.fluid), solids);
+  Simulation sim(c, initial_particles(c, scene.fluid, scene.fluid_volume), solids);
   const double half = s.H / c.fluid.c0;
   std::vector<ShearReading> out(times.size());
   std::vector<double> stages(times.size(), 0.0);
@@ -179,7 +179,7 @@ CouetteReading couette(const Couette& s, double dx, double h_over_dx, ViscousExt
   roof.motion.law = MotionLawKind::ramp;
   roof.motion.velocity = Vec(s.U, 0.0);
   roof.motion.t_ramp = s.t_ramp;
-  Simulation sim(c, initial_particles(c, scene.fluid), {roof, floor});
+  Simulation sim(c, initial_particles(c, scene.fluid, scene.fluid_volume), {roof, floor});
   boundary_test::run_to(sim, s.t_end);
   std::vector<double> dydt;
   const StagePowers p = sim.derivative(dydt);

@@ -42,7 +42,7 @@ struct Probe {
 // largest error of the carried velocity against the law with the exact surface.
 double largest_error(const Case& c, const std::vector<Probe>& probes, double tolerance) {
   const geometry::Scene scene = geometry::build_scene(c);
-  FluidParticles lattice = initial_particles(c, scene.fluid);
+  FluidParticles lattice = initial_particles(c, scene.fluid, scene.fluid_volume);
   FluidParticles fluid;
   for (std::size_t i = 0; i < lattice.size(); ++i) {
     const Vec xi(lattice.r[0][i], lattice.r[1][i]);

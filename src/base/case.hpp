@@ -5,6 +5,7 @@
 #include "bodies/body_motion.hpp"
 #include "bodies/body_shape.hpp"
 #include "bodies/free_motion.hpp"
+#include "bodies/surface_cells.hpp"
 #include "bodies/viscous_extension.hpp"
 #include "bodies/wall_transport.hpp"
 #include "dimension.hpp"
@@ -57,6 +58,7 @@ struct Case {
     Shifting shifting = Shifting::delta_plus;                     // none: the paper's scheme
     CornerContinuity corner_continuity = CornerContinuity::body;  // mirror: the paper's
     WallTransport wall_transport = WallTransport::no_penetration; // fluid: the paper's
+    SurfaceCells surface_cells = SurfaceCells::split;             // whole: the paper's
   } scheme;
 
   struct Time {

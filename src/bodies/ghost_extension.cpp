@@ -61,7 +61,7 @@ ExtensionCounts extend_to_ghosts(const SchemeParameters& scheme, ViscousExtensio
           const double rho_g = scheme.eos.density(p_g);
           ghosts.pressure[g] = p_g;
           ghosts.density[g] = rho_g;
-          ghosts.volume[g] = ghosts.mass / rho_g;
+          ghosts.volume[g] = ghosts.mass * ghosts.share[g] / rho_g;
           for (int a = 0; a < dim; ++a) {
             ghosts.u_C[a][g] = uC[a];
             ghosts.u_V[a][g] = uV[a];

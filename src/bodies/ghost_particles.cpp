@@ -25,6 +25,7 @@ void GhostParticles::layout(const std::vector<Solid>& solids, double ghost_mass)
   mirror_distance.clear();
   given_plane.clear();
   two_faces.clear();
+  share.clear();
   for (std::size_t k = 0; k < solids.size(); ++k) {
     const Solid& s = solids[k];
     const bool sighted = !s.sight_plane.empty();
@@ -33,6 +34,7 @@ void GhostParticles::layout(const std::vector<Solid>& solids, double ghost_mass)
       const Vec sight = sighted ? s.sight_normal[g] : s.normal[g];
       given_plane.push_back(sighted ? s.sight_plane[g] : std::nan(""));
       two_faces.push_back(s.two_faces.empty() ? 0 : s.two_faces[g]);
+      share.push_back(s.ghost_share.empty() ? 1.0 : s.ghost_share[g]);
       for (int a = 0; a < dim; ++a) {
         body_position[a].push_back(s.ghost_position[g][a]);
         body_normal[a].push_back(s.normal[g][a]);
@@ -58,6 +60,7 @@ void GhostParticles::resize_open(std::size_t count) {
   solid.resize(n, 0);
   given_plane.resize(n, std::nan(""));
   two_faces.resize(n, 0);
+  share.resize(n, 1.0);
   mirror_distance.resize(n, 0.0);
   open.resize(n, OpenGhost::none);
   for (int a = 0; a < dim; ++a)

@@ -29,7 +29,8 @@ struct GhostParticles {
   PerAxis<std::vector<double>> body_sight;
   std::vector<double> given_plane;
   std::vector<char> two_faces; // Solid::two_faces, 0 where the solid gives none
-  double mass = 0.0;           // rho0 dx^2, as a fluid particle of the lattice
+  std::vector<double> share;   // Solid::ghost_share, 1 where the solid gives none
+  double mass = 0.0;           // rho0 dx^2, as a fluid particle of the lattice: m_g = share mass
 
   // At the current stage, in the world (positions wrapped into periodic axes).
   PerAxis<std::vector<double>> position, mirror, normal;
@@ -38,7 +39,7 @@ struct GhostParticles {
   PerAxis<std::vector<double>> offset;      // r_g - c, from the solid's reference point
   std::vector<double> surface_acceleration; // a_B . n at the surface point (eq. 3)
   // Extended fields (section II-A): p_g (eq. 4), rho_g from the state equation,
-  // V_g = m / rho_g, u_g^C for continuity and u_g^V for the viscous term.
+  // V_g = share m / rho_g, u_g^C for continuity and u_g^V for the viscous term.
   std::vector<double> pressure, density, volume;
   PerAxis<std::vector<double>> u_C, u_V;
 

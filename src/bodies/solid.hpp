@@ -32,6 +32,8 @@ struct Solid {
   // 1 for a ghost at two faces (a corner, a thin tip: geometry/ splits such a lattice
   // point into one ghost per face); empty: none is.
   std::vector<char> two_faces;
+  // The area each ghost stands for, in dx^2 (surface_cells.hpp; empty: 1 for every ghost).
+  std::vector<double> ghost_share;
   bool is_walls() const { return outline.empty(); }
 };
 

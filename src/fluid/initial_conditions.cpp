@@ -40,9 +40,15 @@ double taylor_green_pressure(const Vec& x, double rho0, double U, double L, doub
 
 FluidParticles initial_particles(const Case& c, const std::vector<Vec>& positions) {
   const double dx = c.resolution.dx;
+  return initial_particles(c, positions, std::vector<double>(positions.size(), dx * dx));
+}
+
+FluidParticles initial_particles(const Case& c, const std::vector<Vec>& positions,
+                                 const std::vector<double>& volumes) {
   const LinearEquationOfState eos{c.fluid.c0, c.fluid.rho0, c.fluid.p_background};
   FluidParticles p;
-  for (const Vec& x : positions) {
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    const Vec& x = positions[i];
     Vec v = c.initial.velocity;
     double pressure = c.fluid.p_background;
     if (c.initial.flow == InitialFlow::taylor_green) {
@@ -56,7 +62,7 @@ FluidParticles initial_particles(const Case& c, const std::vector<Vec>& position
       pressure += c.fluid.rho0 * c.fluid.gravity.dot(x - top);
     }
     const double rho = eos.density(pressure);
-    p.push_back(x, v, rho, rho * dx * dx);
+    p.push_back(x, v, rho, rho * volumes[i]);
   }
   return p;
 }

@@ -24,6 +24,9 @@ FluidParticles fill_tank(const Case& c);
 // Fluid particles at the given positions (geometry/'s lattice around bodies), with the
 // case's initial flow and m_i = rho_i dx^2.
 FluidParticles initial_particles(const Case& c, const std::vector<Vec>& positions);
+// The same with m_i = rho_i V_i, V_i the area each point stands for (Scene::fluid_volume).
+FluidParticles initial_particles(const Case& c, const std::vector<Vec>& positions,
+                                 const std::vector<double>& volumes);
 
 // Moves every particle by a uniform random offset of at most amplitude * dx per
 // axis (deterministic for a seed), for tests and benchmarks off the lattice.

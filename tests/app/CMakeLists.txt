@@ -33,10 +33,13 @@ expect_status("check names the pair loops' instruction set, DELTASPH_ISA's when 
 expect_status("an unknown DELTASPH_ISA exits 1 naming it and the sets" 1
               "DELTASPH_ISA=sse9: not an instruction set this build and CPU run; one of baseline"
               env DELTASPH_ISA=sse9 ${app} run ${tg} --out ${work}/isa)
-expect_status("check shows the scheme's shifting, delta_plus by default" 0 "scheme: shifting = delta_plus, corner_continuity = body, wall_transport = no_penetration, viscous_extension = noslip_mirror"
+expect_status("check shows the scheme's shifting, delta_plus by default" 0 "scheme: shifting = delta_plus, corner_continuity = body, wall_transport = no_penetration, surface_cells = split, viscous_extension = noslip_mirror"
               ${app} check ${tg})
-expect_status("check shows the paper's scheme where the case names it" 0 "scheme: shifting = none, corner_continuity = mirror, wall_transport = fluid, viscous_extension = u0m"
-              ${app} check ${tg} --set scheme.shifting=none --set scheme.corner_continuity=mirror --set scheme.wall_transport=fluid --set scheme.viscous_extension=u0m)
+expect_status("check shows the paper's scheme where the case names it" 0 "scheme: shifting = none, corner_continuity = mirror, wall_transport = fluid, surface_cells = whole, viscous_extension = u0m"
+              ${app} check ${tg} --set scheme.shifting=none --set scheme.corner_continuity=mirror --set scheme.wall_transport=fluid --set scheme.surface_cells=whole --set scheme.viscous_extension=u0m)
+expect_status("an unknown surface cells exits 1 with the known ones" 1
+              "scheme.surface_cells.*unknown surface cells 'half' [(]known: split, whole[)]"
+              ${app} check ${tg} --set scheme.surface_cells=half)
 expect_status("an unknown corner continuity exits 1 with the known ones" 1
               "scheme.corner_continuity.*unknown corner continuity 'free' [(]known: body, mirror[)]"
               ${app} check ${tg} --set scheme.corner_continuity=free)

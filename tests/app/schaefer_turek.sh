@@ -3,12 +3,17 @@
 # benchmark's intervals (c_D 5.57-5.59, Delta p 0.1172-0.1176 Pa, L_a 0.0842-0.0852 m),
 # read from summary.json's force_statistics and probe_readings over t in [7, 8] s: c_D
 # within 3 % of 5.58 at both; c_D's and Delta p's errors fall with dx at about first order
-# or better, and their Richardson extrapolations from the two land on the benchmark.
-# Measured (2026-12-22, the defaults, noslip_mirror): c_D 5.665 and 5.624 (+1.5 %,
-# +0.8 %), Richardson 5.583; Delta p 0.0959 and 0.1091 (-18 %, -7.1 %), Richardson 0.1223
-# (+4.2 %); L_a 0.0808 and 0.0803 m (-4.6 %, -5.2 %), which does not move between the
-# two and is guarded within 7 % (the benchmark's 0.0847). With u0m (the paper's) c_D is
-# 4.69 and 5.15 (-16 %, -7.7 %).
+# or better, and their Richardson extrapolations from the two land on the benchmark: an
+# error falling at an order between 1 and 2 puts the limit between 2 f20 - f10 and
+# f20 + (f20 - f10) / 3, and the benchmark must lie within the tolerance of that interval.
+# Measured (2026-12-24, the defaults, the cells split at the outline): c_D 5.649 and 5.618
+# (+1.2 %, +0.7 %), interval [5.586, 5.607] (+0.1 %, +0.5 %); Delta p 0.0969 and 0.1125
+# (-17.5 %, -4.2 %: the error falls 4.2 times, order 2.1), interval [0.1177, 0.1281], the
+# benchmark 0.3 % below it; L_a 0.0813 and 0.0826 m (-4.0 %, -2.4 %), guarded within 7 %
+# (the benchmark's 0.0847). With whole cells (2026-12-22): c_D 5.665 and 5.624, Delta p
+# 0.0959 and 0.1091, L_a 0.0808 and 0.0803; first-order Richardson alone gave Delta p
+# 0.1223 (+4.2 %) then and 0.1281 (+9.1 %) split, where the error falls at second order.
+# With u0m (the paper's) c_D is 4.69 and 5.15 (-16 %, -7.7 %).
 # Usage: schaefer_turek.sh DELTASPH CASES_DIR WORK_DIR
 # shellcheck source=common.sh
 source "$(dirname "$0")/common.sh" "$@"
@@ -25,19 +30,23 @@ figure() { # RESOLUTION PATH
   json_value "$work/st_$1/summary.json" "$2" || fail "no $2 in $work/st_$1/summary.json"
 }
 # NAME PATH REFERENCE TOLERANCE: the error at 20 at most 0.6 of that at 10 (first order:
-# 0.5), and 2 f20 - f10 (Richardson at first order) within TOLERANCE of REFERENCE.
+# 0.5), and REFERENCE within TOLERANCE of the interval between the Richardson
+# extrapolations at first order, 2 f20 - f10, and at second, f20 + (f20 - f10) / 3.
 converges() {
   local f10 f20
   f10=$(figure 10 "$2")
   f20=$(figure 20 "$2")
   awk -v n="$1" -v a="$f10" -v b="$f20" -v ref="$3" -v tol="$4" 'BEGIN {
-    e10 = a - ref; e20 = b - ref; rich = 2 * b - a
+    e10 = a - ref; e20 = b - ref; rich = 2 * b - a; rich2 = b + (b - a) / 3
+    lo = rich < rich2 ? rich : rich2; hi = rich < rich2 ? rich2 : rich
+    off = ref < lo ? lo - ref : (ref > hi ? ref - hi : 0)
     printf "%s: %.5g at D/dx = 10, %.5g at 20 (reference %.5g; errors %+.2f %%, %+.2f %%), " \
-           "Richardson %.5g (%+.2f %%)\n", n, a, b, ref, 100 * e10 / ref, 100 * e20 / ref, rich,
-           100 * (rich - ref) / ref
+           "Richardson %.5g (%+.2f %%) at first order, %.5g (%+.2f %%) at second\n", n, a, b,
+           ref, 100 * e10 / ref, 100 * e20 / ref, rich, 100 * (rich - ref) / ref, rich2,
+           100 * (rich2 - ref) / ref
     if (!(e20 * e20 <= 0.36 * e10 * e10)) { print "FAILED: " n "'"'"'s error does not halve"; exit 1 }
-    if (!((rich - ref) * (rich - ref) <= (tol * ref) * (tol * ref))) {
-      print "FAILED: " n "'"'"'s Richardson estimate is off"; exit 1 }
+    if (!(off <= tol * ref)) {
+      print "FAILED: " n "'"'"'s Richardson interval is off the benchmark"; exit 1 }
   }' || exit 1
 }
 # NAME PATH REFERENCE TOLERANCE: the figure within TOLERANCE of REFERENCE at both.

@@ -27,7 +27,7 @@ TEST_CASE("A moving body in a walled tank cut among the ranks is bitwise one pro
   // The body where rank 0's box ends, so that it carries fluid across the cut.
   {
     const geometry::Scene first = geometry::build_scene(c);
-    const DistributedFluid probe(c, initial_particles(c, first.fluid));
+    const DistributedFluid probe(c, initial_particles(c, first.fluid, first.fluid_volume));
     const double tile = NeighbourGrid::tile_side * c.h(); // cells of h at h/dx = 2
     c.bodies[0].shape.center[0] = probe.partition().box(0).hi[0] * tile - grid_pad(c) - 0.4;
   }
@@ -37,7 +37,7 @@ TEST_CASE("A moving body in a walled tank cut among the ranks is bitwise one pro
   c.trackers.hi = Vec(4.0, 3.5);
   c.trackers.spacing = 0.025;
   const geometry::Scene scene = geometry::build_scene(c);
-  const FluidParticles all = initial_particles(c, scene.fluid);
+  const FluidParticles all = initial_particles(c, scene.fluid, scene.fluid_volume);
 
   Simulation one(c, all, geometry::make_solids(c, scene));
   // The tiles cut again every 10 steps wherever that evens the ranks' costs out.
@@ -133,7 +133,7 @@ TEST_CASE("A divergence on one rank of a cut run stops every rank at one process
   c.bodies[0].motion.velocity = Vec(20.0, 0.0); // Mach 2 for c0 = 10 U: the run blows up
   c.trackers = Case::Trackers{};
   const geometry::Scene scene = geometry::build_scene(c);
-  const FluidParticles all = initial_particles(c, scene.fluid);
+  const FluidParticles all = initial_particles(c, scene.fluid, scene.fluid_volume);
   Simulation one(c, all, geometry::make_solids(c, scene));
   auto cut = std::make_shared<DistributedFluid>(c, all);
   Simulation mine(c, cut->own_particles(), geometry::make_solids(c, scene), cut);

@@ -97,6 +97,52 @@ TEST_CASE("fluid lattice is every lattice point outside the body and volumes add
   }
 }
 
+// SurfaceCells::split (src/bodies/surface_cells.hpp): the cells the surface cuts are shared
+// at the outline, so the fluid points stand for the tank's area less the body's (exactly, up
+// to the outline's own area for curves), where whole cells miss it by up to a cell per dx of
+// outline; each point and ghost still stands for a part of its cell's size. Measured ranges
+// of V / dx^2 and of the ghosts' shares at dx = 0.05: see the WARN.
+TEST_CASE("split surface cells: the fluid points stand for the tank's area less the body's",
+          "[lattice]") {
+  const double lo = -2, hi = 2, dx = 0.05;
+  OutlineSpec wing = from_file("wing", "polygon", shapes("naca0012.poly"), Vec(0.02, 0.03));
+  wing.scale = 2.0;
+  wing.angle_deg = -12;
+  for (const OutlineSpec& body : {circle("cyl", Vec(0.013, -0.021), 0.5),
+                                  turned_square(30, Vec(0.1, 0.2), 0.8), wing, l_shape()}) {
+    CAPTURE(body.name);
+    SceneSpec spec = tank(lo, hi, dx);
+    spec.bodies = {body};
+    spec.surface_cells = dsph::SurfaceCells::split;
+    const Scene scene = build_scene(spec);
+    const std::vector<Vec>& loop = scene.solids.front().outline;
+    double area = 0;
+    for (std::size_t k = 0; k < loop.size(); ++k)
+      area += 0.5 * (loop[k].x() * loop[(k + 1) % loop.size()].y() -
+                     loop[k].y() * loop[(k + 1) % loop.size()].x());
+    if (body.shape == "circle")
+      CHECK(area == Approx(M_PI * 0.25).epsilon(1e-5));
+    double fluid = 0, v_min = 2, v_max = 0;
+    for (double v : scene.fluid_volume) {
+      fluid += v;
+      v_min = std::min(v_min, v / (dx * dx));
+      v_max = std::max(v_max, v / (dx * dx));
+    }
+    double g_min = 2, g_max = 0;
+    for (double share : scene.solids.front().ghost_share) {
+      g_min = std::min(g_min, share);
+      g_max = std::max(g_max, share);
+    }
+    WARN(body.name << ": fluid V / dx^2 in [" << v_min << ", " << v_max << "], ghost shares in ["
+                   << g_min << ", " << g_max << "]");
+    CHECK(fluid + area == Approx((hi - lo) * (hi - lo)).epsilon(1e-12));
+    CHECK(v_min > 0.0);
+    CHECK(g_min > 0.0);
+    CHECK(v_max < 2.0);
+    CHECK(g_max < 2.0);
+  }
+}
+
 TEST_CASE("circle ghosts are every interior lattice point down to 2h with exact r_s n and r*",
           "[ghosts]") {
   const double lo = -2, hi = 2, dx = 0.05, h = 2 * dx, R = 0.5;

@@ -74,6 +74,8 @@ std::map<std::string, std::function<std::string()>> struct_defaults() {
        [=] { return text(name_of(corner_continuity_laws(), c.scheme.corner_continuity)); }},
       {"scheme.wall_transport",
        [=] { return text(name_of(wall_transport_laws(), c.scheme.wall_transport)); }},
+      {"scheme.surface_cells",
+       [=] { return text(name_of(surface_cells_laws(), c.scheme.surface_cells)); }},
       {"inflow.profile", [=] { return text(name_of(inflow_profiles(), in.profile)); }},
       {"inflow.start", [=] { return text(name_of(inflow_starts(), in.start)); }},
       {"inflow.t_ramp", [=] { return real(in.start_law.t_ramp); }},
