@@ -15,6 +15,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -84,4 +85,30 @@ TEST_CASE("Initial scene: the kernel sum is 1 within 1 % round a square, on and 
 
 TEST_CASE("Initial scene: the kernel sum is 1 within 1 % round the NACA 0012, trailing edge too") {
   check_full_support("naca0012.toml", {});
+}
+
+// With the cells the surface cuts split (the default), the fluid's mass at the start is rho0
+// times the tank's area less the body's, the outline's own (shoelace) area: to round-off,
+// where whole cells miss it by rho0 (N dx^2 - A), N the lattice points inside the body.
+// (The mass's own rounding: 1e-11 of it allowed; whole cells miss by a few 1e-5 of it here.)
+TEST_CASE("Initial scene: the fluid's mass is rho0 times the tank's area less the body's") {
+  for (const char* case_file : {"cylinder.toml", "square_prism.toml", "naca0012.toml"}) {
+    CAPTURE(case_file);
+    const io::LoadedCase loaded =
+        io::load_case(std::string(DELTASPH_SOURCE_DIR "/cases/") + case_file,
+                      {"resolution.D_over_dx=20", "scheme.surface_cells=split"});
+    const Case& c = loaded.data;
+    Simulation sim = make_simulation(c);
+    double lattice_area = 1.0;
+    for (int a = 0; a < dim; ++a)
+      lattice_area *= std::floor(c.domain.length(a) / c.resolution.dx + 1e-9) * c.resolution.dx;
+    const Solid& body = sim.solids().front();
+    const double area = std::abs(outline_area(body.outline));
+    double mass = 0.0;
+    for (double m : sim.mass())
+      mass += m;
+    WARN(case_file << ": fluid mass " << mass << " kg/m against rho0 (lattice area - A) = "
+                   << c.fluid.rho0 * (lattice_area - area));
+    CHECK(mass == Approx(c.fluid.rho0 * (lattice_area - area)).epsilon(1e-11));
+  }
 }
