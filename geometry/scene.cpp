@@ -7,7 +7,6 @@
 #include "shape.hpp"
 #include "surface_cells.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <set>
@@ -16,12 +15,6 @@
 namespace dsph::geometry {
 
 namespace {
-
-// The depth of the fluid layer that takes a body's share of area (fluid_volumes), in dx.
-const double kSurfaceLayer = std::getenv("DSPH_LAYER") ? std::atof(std::getenv("DSPH_LAYER")) : 1.0;
-const bool kGhostVolume = std::getenv("DSPH_GHOSTVOL") != nullptr;
-const bool kLocal = std::getenv("DSPH_LOCAL") != nullptr;
-const bool kNoVolume = std::getenv("DSPH_NOVOL") != nullptr;
 
 std::string fmt(double v) {
   std::ostringstream s;
