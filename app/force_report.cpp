@@ -102,6 +102,11 @@ std::optional<ForceStatistics> report_forces(const Case& c, const LedgerHistory&
     if (std::isfinite(b.frequency))
       std::printf("; Cl sheds at %.4g Hz (amplitude %.4g), Strouhal %.4g", b.frequency,
                   b.shedding_amplitude, b.strouhal);
+    if (b.Cd_cycle && b.Cl_cycle)
+      std::printf("; over the shedding's cycle (%d harmonics): Cd %.4g to %.4g, Cl %.4g to %.4g "
+                  "(the rest, rms: Cd %.3g, Cl %.3g)",
+                  b.Cl_cycle->harmonics, b.Cd_cycle->min, b.Cd_cycle->max, b.Cl_cycle->min,
+                  b.Cl_cycle->max, b.Cd_cycle->residual_rms, b.Cl_cycle->residual_rms);
     else if (!std::isfinite(b.peak.frequency))
       std::printf("; Cl does not fluctuate");
     else

@@ -43,6 +43,16 @@ nlohmann::ordered_json force_statistics_json(const ForceStatistics& f) {
           {"amplitude", b.peak.amplitude},
           {"acoustic_mode", b.peak_mode.empty() ? nlohmann::ordered_json(nullptr)
                                                 : nlohmann::ordered_json(b.peak_mode)}}}};
+    if (b.Cd_cycle && b.Cl_cycle) {
+      auto cycle = [](const SheddingCycle& c) {
+        return nlohmann::ordered_json{
+            {"mean", c.mean}, {"min", c.min}, {"max", c.max}, {"residual_rms", c.residual_rms}};
+      };
+      // The shedding's periodic part (its first harmonics): the benchmarks' extremes.
+      bodies[b.body]["shedding_cycle"] = {{"harmonics", b.Cl_cycle->harmonics},
+                                          {"Cd", cycle(*b.Cd_cycle)},
+                                          {"Cl", cycle(*b.Cl_cycle)}};
+    }
     if (b.morison)
       bodies[b.body]["morison"] = {{"Cd", b.morison->Cd},
                                    {"Ci", b.morison->Ci},

@@ -39,6 +39,7 @@ add_library(deltasph_core
   readings/morison.cpp
   readings/probe_readings.cpp
   readings/probes.cpp
+  readings/shedding_cycle.cpp
   readings/surface_stress.cpp
   readings/trackers.cpp
   # stepper/: the state, Runge-Kutta, the time step and the Simulation that steps a case

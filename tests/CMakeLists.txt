@@ -19,6 +19,7 @@ add_executable(core_tests
   test_ghost_density.cpp
   test_body_clearance.cpp
   test_force_statistics.cpp
+  test_shedding_cycle.cpp
   test_body_swing.cpp
   test_morison.cpp
   test_surface_stress.cpp

@@ -164,6 +164,10 @@ ForceStatistics force_statistics(const std::vector<std::string>& columns,
       b.frequency = shedding.frequency;
       b.strouhal = b.frequency * L / U;
       b.shedding_amplitude = A;
+      if (t.size() >= 18) { // 2 (2K + 1) for K = 4, fewer harmonics need fewer
+        b.Cd_cycle = shedding_cycle(t, Cd, b.frequency);
+        b.Cl_cycle = shedding_cycle(t, Cl, b.frequency);
+      }
     }
     f.bodies.push_back(std::move(b));
   }

@@ -13,6 +13,7 @@
 
 #include "acoustic_modes.hpp"
 #include "morison.hpp"
+#include "shedding_cycle.hpp"
 
 #include <limits>
 #include <optional>
@@ -49,6 +50,9 @@ struct BodyForceStatistics {
   double frequency = std::numeric_limits<double>::quiet_NaN();
   double strouhal = std::numeric_limits<double>::quiet_NaN();
   double shedding_amplitude = 0.0;
+  // When it sheds: Cd's and Cl's parts periodic at that frequency (shedding_cycle.hpp),
+  // whose extremes are what the benchmarks' c_D,max and c_L,max are.
+  std::optional<SheddingCycle> Cd_cycle, Cl_cycle;
   // For a body on the harmonic law (oscillating in line): Morison's coefficients over the
   // window (morison.hpp); the caller fills it, knowing the motion and the body's area.
   std::optional<MorisonFit> morison;
