@@ -45,7 +45,7 @@ int analyse_command(const Options& options) {
     } catch (const std::runtime_error& e) {
       throw InputError(e.what());
     }
-    probes = report_probes(c, rows, t0, t1);
+    probes = report_probes(c, rows, t0, t1, f ? &*f : nullptr);
   }
   io::write_analysis(dir / "analysis.json", f ? &*f : nullptr, probes);
   return 0;

@@ -51,19 +51,30 @@ LedgerHistory read_probe_rows(const std::filesystem::path& path, const Case& c) 
 }
 
 io::ProbeReport report_probes(const Case& c, const LedgerHistory& probes, double window_start,
-                              double window_end) {
+                              double window_end, const ForceStatistics* forces) {
   io::ProbeReport r;
   const std::vector<std::size_t>& pair = c.analysis.pressure_difference;
   if (pair.size() == 2) {
     r.pressure_probes = {c.probes[pair[0]].name, c.probes[pair[1]].name};
+    const BodyForceStatistics* shedding = nullptr;
+    for (std::size_t k = 0; forces && k < forces->bodies.size() && !shedding; ++k)
+      if (forces->bodies[k].Cl_cycle)
+        shedding = &forces->bodies[k];
     try {
       r.pressure_difference =
-          pressure_difference(probes.rows, pair[0], pair[1], window_start, window_end);
+          pressure_difference(probes.rows, pair[0], pair[1], window_start, window_end,
+                              shedding ? &*shedding->Cl_cycle : nullptr);
       const PressureDifference& d = *r.pressure_difference;
       std::printf("pressure difference p(%s) - p(%s) over t in [%.6g, %.6g] s: mean %.6g Pa "
-                  "(rms %.4g, min %.6g, max %.6g), last %.6g Pa\n",
+                  "(rms %.4g, min %.6g, max %.6g), last %.6g Pa",
                   r.pressure_probes[0].c_str(), r.pressure_probes[1].c_str(), window_start,
                   window_end, d.dp.mean, d.dp.rms, d.dp.min, d.dp.max, d.last);
+      if (std::isfinite(d.half_period_after_lift_max)) {
+        r.lift_body = shedding->body;
+        std::printf("; over its cycle, half a period after %s's largest lift: %.6g Pa",
+                    shedding->body.c_str(), d.half_period_after_lift_max);
+      }
+      std::printf("\n");
     } catch (const std::invalid_argument& e) {
       std::printf("pressure difference: none: %s\n", e.what());
     }

@@ -15,7 +15,9 @@ namespace dsph::app {
 // std::runtime_error naming the file and line for a row it cannot read.
 LedgerHistory read_probe_rows(const std::filesystem::path& path, const Case& c);
 
+// `forces`: the force statistics over the same window, whose first shedding body's lift
+// cycle times the pressure difference's reading half a period after its maximum.
 io::ProbeReport report_probes(const Case& c, const LedgerHistory& probes, double window_start,
-                              double window_end);
+                              double window_end, const ForceStatistics* forces = nullptr);
 
 } // namespace dsph::app

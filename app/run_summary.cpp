@@ -65,7 +65,8 @@ void finish_run(RunContext& run, const ProbeWriter& probes,
   summary.force_statistics =
       report_forces(c, record.forces, c.analysis.window_start, c.analysis.window_end, out);
   summary.probe_readings =
-      report_probes(c, record.probes, c.analysis.window_start, c.analysis.window_end);
+      report_probes(c, record.probes, c.analysis.window_start, c.analysis.window_end,
+                    summary.force_statistics ? &*summary.force_statistics : nullptr);
   summary.free_bodies =
       report_free_bodies(c, sim, record.bodies, c.analysis.window_start, c.analysis.window_end);
   std::vector<std::string> free_names;

@@ -71,6 +71,10 @@ nlohmann::ordered_json probe_readings_json(const ProbeReport& p) {
                                 {"Pa", statistics_json(d.dp)},
                                 {"last_Pa", d.last},
                                 {"samples", d.samples}};
+    if (!p.lift_body.empty())
+      // Schäfer & Turek's 2D-2 reading: Δp's cycle half a period after the lift's maximum.
+      j["pressure_difference"]["half_period_after_lift_max"] = {
+          {"body", p.lift_body}, {"Pa", d.half_period_after_lift_max}};
   }
   if (p.recirculation)
     j["recirculation"] = {{"probe", p.recirculation_probe},

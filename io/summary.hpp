@@ -28,6 +28,7 @@ struct OutputTimes {
 struct ProbeReport {
   std::vector<std::string> pressure_probes;
   std::optional<PressureDifference> pressure_difference;
+  std::string lift_body; // whose lift cycle timed half_period_after_lift_max (empty: none)
   std::string recirculation_probe;
   std::optional<Recirculation> recirculation;
   bool empty() const { return !pressure_difference && !recirculation; }

@@ -20,6 +20,7 @@ add_executable(core_tests
   test_body_clearance.cpp
   test_force_statistics.cpp
   test_shedding_cycle.cpp
+  test_probe_readings.cpp
   test_body_swing.cpp
   test_morison.cpp
   test_surface_stress.cpp

@@ -14,7 +14,8 @@ enum Column { kT, kProbe, kPoint, kX, kY, kU, kV, kP };
 } // namespace
 
 PressureDifference pressure_difference(const std::vector<std::vector<double>>& rows, std::size_t a,
-                                       std::size_t b, double t0, double t1) {
+                                       std::size_t b, double t0, double t1,
+                                       const SheddingCycle* lift) {
   std::map<double, double> pa, pb; // by time
   for (const std::vector<double>& r : rows) {
     if (!(r[kT] >= t0 && r[kT] <= t1))
@@ -24,10 +25,12 @@ PressureDifference pressure_difference(const std::vector<std::vector<double>>& r
     else if (r[kProbe] == static_cast<double>(b))
       pb[r[kT]] = r[kP];
   }
-  std::vector<double> dp;
+  std::vector<double> dp, times;
   for (const auto& [t, p] : pa)
-    if (const auto other = pb.find(t); other != pb.end())
+    if (const auto other = pb.find(t); other != pb.end()) {
       dp.push_back(p - other->second);
+      times.push_back(t);
+    }
   if (dp.empty())
     throw std::invalid_argument("no sample of both probes lies in the window");
   PressureDifference d;
@@ -44,6 +47,9 @@ PressureDifference pressure_difference(const std::vector<std::vector<double>>& r
   for (const double v : dp)
     d.dp.rms += (v - d.dp.mean) * (v - d.dp.mean);
   d.dp.rms = std::sqrt(d.dp.rms / static_cast<double>(dp.size()));
+  if (lift && times.size() >= static_cast<std::size_t>(2 * (2 * lift->harmonics + 1)))
+    d.half_period_after_lift_max = shedding_cycle(times, dp, lift->frequency, lift->harmonics)
+                                       .at(lift->time_of_max + 0.5 / lift->frequency);
   return d;
 }
 

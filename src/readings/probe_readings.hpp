@@ -12,15 +12,20 @@
 namespace dsph {
 
 // p_a - p_b at the samples of probes a and b (point probes, indices) with t in
-// [t0, t1]: its statistics and its value at the last of them. Throws
-// std::invalid_argument when no sample of both lies in the window.
+// [t0, t1]: its statistics and its value at the last of them. Given a shedding body's
+// lift cycle (shedding_cycle.hpp), also Schäfer & Turek's 2D-2 reading: the cycle of
+// p_a - p_b at the lift's frequency, read half a period after the lift's maximum,
+// Δp(t_0 + 1/(2f)) (NaN without a lift cycle, or with fewer samples than its harmonics
+// need). Throws std::invalid_argument when no sample of both lies in the window.
 struct PressureDifference {
   SeriesStatistics dp; // [Pa]
   double last = 0.0;
   long samples = 0;
+  double half_period_after_lift_max = std::numeric_limits<double>::quiet_NaN(); // [Pa]
 };
 PressureDifference pressure_difference(const std::vector<std::vector<double>>& rows, std::size_t a,
-                                       std::size_t b, double t0, double t1);
+                                       std::size_t b, double t0, double t1,
+                                       const SheddingCycle* lift = nullptr);
 
 // Along line probe `line` at its last sample at or before t1: the distance from its first
 // point to where u . e, e the line's direction, first turns from negative to not negative

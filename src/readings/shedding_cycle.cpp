@@ -52,6 +52,15 @@ std::vector<double> solve(std::vector<double> A, std::vector<double> r) {
 
 } // namespace
 
+double SheddingCycle::at(double t) const {
+  std::vector<double> phi(coefficients.size());
+  basis(t - t_origin, frequency, harmonics, phi);
+  double v = 0.0;
+  for (std::size_t i = 0; i < phi.size(); ++i)
+    v += coefficients[i] * phi[i];
+  return v;
+}
+
 SheddingCycle shedding_cycle(const std::vector<double>& t, const std::vector<double>& x, double f,
                              int harmonics) {
   const std::size_t n = t.size();
@@ -78,28 +87,28 @@ SheddingCycle shedding_cycle(const std::vector<double>& t, const std::vector<dou
         A[i * m + j] += phi[i] * phi[j];
     }
   }
-  const std::vector<double> c = solve(A, r);
-  auto fitted = [&](double tau) {
-    basis(tau, f, K, phi);
-    double v = 0.0;
-    for (std::size_t i = 0; i < m; ++i)
-      v += c[i] * phi[i];
-    return v;
-  };
   SheddingCycle cycle;
   cycle.harmonics = K;
-  cycle.mean = c[0];
+  cycle.frequency = f;
+  cycle.t_origin = t0;
+  cycle.coefficients = solve(A, r);
+  cycle.mean = cycle.coefficients[0];
   // Extremes over one period on 1024 K points: within (pi / 1024)^2 / 2 of the amplitude.
   const int points = 1024 * K;
-  cycle.min = cycle.max = fitted(0.0);
+  cycle.min = cycle.max = cycle.at(t0);
+  cycle.time_of_max = t0;
   for (int p = 1; p < points; ++p) {
-    const double v = fitted(static_cast<double>(p) / (points * f));
+    const double tp = t0 + static_cast<double>(p) / (points * f);
+    const double v = cycle.at(tp);
     cycle.min = std::min(cycle.min, v);
-    cycle.max = std::max(cycle.max, v);
+    if (v > cycle.max) {
+      cycle.max = v;
+      cycle.time_of_max = tp;
+    }
   }
   double sum = 0.0;
   for (std::size_t s = 0; s < n; ++s) {
-    const double d = x[s] - fitted(t[s] - t0);
+    const double d = x[s] - cycle.at(t[s]);
     sum += d * d;
   }
   cycle.residual_rms = std::sqrt(sum / static_cast<double>(n));

@@ -18,6 +18,12 @@ struct SheddingCycle {
   double mean = 0;         // c_0
   double min = 0, max = 0; // of x_f over a period
   double residual_rms = 0; // sqrt(mean((x - x_f)^2)) over the samples
+  double time_of_max = 0;  // the first time at or after the window's start where x_f = max [s]
+  double frequency = 0;    // f [Hz]
+  double t_origin = 0;     // the window's first sample time, the phases' origin [s]
+  std::vector<double> coefficients; // c_0, a_1, b_1, ..., a_K, b_K
+  // x_f(t).
+  double at(double t) const;
 };
 
 // From the samples (t_k, x_k) and the shedding frequency f [Hz], K harmonics at most.
