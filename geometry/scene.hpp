@@ -2,6 +2,7 @@
 // lattice, body nodes, fixed ghost particles with mirror nodes). No CGAL type appears here.
 #pragma once
 
+#include "base/case.hpp"
 #include "base/dimension.hpp"
 #include "base/domain.hpp"
 #include "base/input_error.hpp"
@@ -27,8 +28,9 @@ struct SceneSpec {
   double dx = 0; // lattice spacing
   double h = 0;  // smoothing length; ghost layers reach the support 2h
   std::vector<OutlineSpec> bodies;
-  // The cells the surfaces cut (build_scene(Case) takes the case's scheme.surface_cells).
-  SurfaceCells surface_cells = SurfaceCells::whole;
+  // The cells the surfaces cut: the case file's default (build_scene(Case) takes the
+  // case's scheme.surface_cells).
+  SurfaceCells surface_cells = Case::Scheme{}.surface_cells;
 };
 
 // One body, or the tank walls (name "walls", always last, present when any axis is not

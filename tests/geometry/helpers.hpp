@@ -145,9 +145,11 @@ inline OutlineSpec from_file(const std::string& name, const std::string& shape,
   return s;
 }
 
-// A closed tank [lo, hi]^2 with no periodic axis.
+// A closed tank [lo, hi]^2 with no periodic axis, its lattice cells whole (the lattice's
+// own layers, which these tests check; the split cells' tests name split).
 inline SceneSpec tank(double lo, double hi, double dx, double h_over_dx = 2.0) {
   SceneSpec s;
+  s.surface_cells = dsph::SurfaceCells::whole;
   s.domain.lo = {lo, lo};
   s.domain.hi = {hi, hi};
   s.domain.periodic = {false, false};
