@@ -99,15 +99,15 @@ std::optional<ForceStatistics> report_forces(const Case& c, const LedgerHistory&
     print_series(", Cd_p", b.Cd_p);
     print_series(", Cd_v", b.Cd_v);
     print_series(", Cl", b.Cl, true);
-    if (std::isfinite(b.frequency))
+    if (std::isfinite(b.frequency)) {
       std::printf("; Cl sheds at %.4g Hz (amplitude %.4g), Strouhal %.4g", b.frequency,
                   b.shedding_amplitude, b.strouhal);
-    if (b.Cd_cycle && b.Cl_cycle)
-      std::printf("; over the shedding's cycle (%d harmonics): Cd %.4g to %.4g, Cl %.4g to %.4g "
-                  "(the rest, rms: Cd %.3g, Cl %.3g)",
-                  b.Cl_cycle->harmonics, b.Cd_cycle->min, b.Cd_cycle->max, b.Cl_cycle->min,
-                  b.Cl_cycle->max, b.Cd_cycle->residual_rms, b.Cl_cycle->residual_rms);
-    else if (!std::isfinite(b.peak.frequency))
+      if (b.Cd_cycle && b.Cl_cycle)
+        std::printf("; over the shedding's cycle (%d harmonics): Cd %.4g to %.4g, Cl %.4g to "
+                    "%.4g (the rest, rms: Cd %.3g, Cl %.3g)",
+                    b.Cl_cycle->harmonics, b.Cd_cycle->min, b.Cd_cycle->max, b.Cl_cycle->min,
+                    b.Cl_cycle->max, b.Cd_cycle->residual_rms, b.Cl_cycle->residual_rms);
+    } else if (!std::isfinite(b.peak.frequency))
       std::printf("; Cl does not fluctuate");
     else
       std::printf("; Cl does not shed");
