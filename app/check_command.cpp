@@ -48,10 +48,11 @@ int check_command(const Options& options) {
                   ? "given in the case"
                   : ("default: " + loaded.background_pressure_why).c_str());
   std::printf("  scheme: shifting = %s, corner_continuity = %s, wall_transport = %s, "
-              "surface_cells = %s, viscous_extension = %s, delta = %.4g\n",
+              "surface_cells = %s, viscous_operator = %s, viscous_extension = %s, delta = %.4g\n",
               shifting_name(c.scheme.shifting), corner_continuity_name(c.scheme.corner_continuity),
               wall_transport_name(c.scheme.wall_transport),
-              surface_cells_name(c.scheme.surface_cells), extension.c_str(), c.scheme.delta);
+              surface_cells_name(c.scheme.surface_cells),
+              viscous_operator_name(c.scheme.viscous_operator), extension.c_str(), c.scheme.delta);
   std::printf("  pair loops: %s (this CPU runs %s; DELTASPH_ISA chooses; the same bits in each)\n",
               instruction_set_name(pair_loops), instruction_sets_here_named().c_str());
   if (c.open.inflow) {

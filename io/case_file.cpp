@@ -448,6 +448,8 @@ Case read_case(CaseReader& in, const std::filesystem::path& directory) {
     in.fail("analysis.window", "must be [t0, t1] with 0 <= t0 < t1");
   c.analysis.window_start = window[0];
   c.analysis.window_end = window[1];
+  c.scheme.viscous_operator =
+      named_choice(in, "scheme.viscous_operator", viscous_operators(), "viscous operator");
   c.scheme.viscous_extension =
       named_choice(in, "scheme.viscous_extension", viscous_extensions(), "viscous extension");
   c.scheme.shifting = named_choice(in, "scheme.shifting", shifting_laws(), "shifting");

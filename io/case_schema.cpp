@@ -30,6 +30,10 @@ const std::vector<KeySpec>& case_schema() {
       {"scheme.cfl", T::real, "1.0", "-", "acoustic Courant number, dt = cfl h / (c0 + U)"},
       {"scheme.delta_renormalised", T::boolean, "true", "",
        "psi_ji with the renormalised density gradients (false: rho_j - rho_i)"},
+      {"scheme.viscous_operator", T::text, "\"monaghan\"", "",
+       "the viscous term's pair operator: monaghan (eq. 2's pi_ij, the paper's and the "
+       "default) or morris (Morris, Fox & Zhu 1997, 2 (u_i - u_j) r_ij.grad W / r^2: a "
+       "wall's friction right on the lattice; docs/friction.md)"},
       {"scheme.viscous_extension", T::text, "\"noslip_mirror\"", "",
        "ghost velocity of the viscous term: noslip_mirror (the tangential relative velocity "
        "mirrored, the default), u0m (the body's velocity, the paper's) or normal_kept"},

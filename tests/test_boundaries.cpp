@@ -76,7 +76,8 @@ const char* viscous_extension_name(ViscousExtension e) {
 
 // Morris et al. 1997 (docs/references.md): Re = 0.0125 between plates L apart,
 // driven by F along x, periodic along x over 24 dx.
-Case poiseuille_case(double h_over_dx, ViscousExtension extension) {
+Case poiseuille_case(double h_over_dx, ViscousExtension extension,
+                     ViscousOperator op = Case::Scheme{}.viscous_operator) {
   Case c;
   c.domain = Domain{{0.0, 0.0}, {24 * poiseuille_L / 40, poiseuille_L}, {true, false}};
   c.resolution.dx = poiseuille_L / 40;
@@ -89,6 +90,7 @@ Case poiseuille_case(double h_over_dx, ViscousExtension extension) {
   c.fluid.gravity = Vec(poiseuille_F, 0.0);
   c.time.end = 1.0;
   c.scheme.viscous_extension = extension;
+  c.scheme.viscous_operator = op;
   return c;
 }
 
@@ -178,21 +180,28 @@ TEST_CASE("Poiseuille flow between plates: the series solution within 2 % of u_m
 // of the walls (ghost_traction.hpp, the Cf of body outputs) is within 0.39 % of the
 // series' with u0m and normal_kept, 0.13 % with noslip_mirror; at h/dx = 3 (the test
 // above) 0.001 %. Limit: the issue's 2 %. (The fluid's own velocity gradient at the
-// wall, fitted over the kernel support, read it within 1.5 %, 3.8 % and 0.12 %.)
+// wall, fitted over the kernel support, read it within 1.5 %, 3.8 % and 0.12 %.) With
+// Morris's operator (viscous_operator.hpp), whose lattice error is 0.08 % at h/dx = 2, and
+// noslip_mirror: the profile within 0.22 % of u_max, the ghosts' wall shear within
+// 0.007 % (with u0m 7.5 % and 0.27 %); its limits are the same measured + 1 % and 2 %.
 TEST_CASE(
     "Poiseuille at h/dx = 2: the wall shear of the series, and the profile error, each extension") {
   const double t = 0.5;
   struct Limits {
     ViscousExtension extension;
     double profile, surface_shear;
+    ViscousOperator op = ViscousOperator::monaghan;
   };
-  const std::vector<Limits> limits = {{ViscousExtension::u0m, 0.112, 0.02},
-                                      {ViscousExtension::noslip_mirror, 0.052, 0.02},
-                                      {ViscousExtension::normal_kept, 0.112, 0.02}};
-  REQUIRE(limits.size() == viscous_extensions().size());
-  for (const auto& [extension, limit, shear_limit] : limits) {
-    INFO("viscous extension " << viscous_extension_name(extension));
-    const Case c = poiseuille_case(2.0, extension);
+  const std::vector<Limits> limits = {
+      {ViscousExtension::u0m, 0.112, 0.02},
+      {ViscousExtension::noslip_mirror, 0.052, 0.02},
+      {ViscousExtension::normal_kept, 0.112, 0.02},
+      {ViscousExtension::noslip_mirror, 0.0122, 0.02, ViscousOperator::morris}};
+  REQUIRE(limits.size() == viscous_extensions().size() + 1);
+  for (const auto& [extension, limit, shear_limit, op] : limits) {
+    INFO("viscous extension " << viscous_extension_name(extension) << ", viscous operator "
+                              << viscous_operator_name(op));
+    const Case c = poiseuille_case(2.0, extension, op);
     Simulation sim = make_simulation(c);
     run_to(sim, t);
     std::vector<double> dydt;
@@ -204,7 +213,8 @@ TEST_CASE(
     const double error = poiseuille_error(sim);
     const double surface_error = surface_shear_error(sim);
     WARN(viscous_extension_name(extension)
-         << " at h/dx = 2, t = " << sim.time() << ": wall shear " << shear / expected
+         << ", " << viscous_operator_name(op) << " at h/dx = 2, t = " << sim.time()
+         << ": wall shear " << shear / expected
          << " of the series', max |u - u_series| / u_max = " << error
          << ", the ghosts' wall shear at 32 points within " << 100 * surface_error << " %");
     CHECK(shear == Approx(expected).epsilon(0.01));

@@ -44,8 +44,11 @@ FluidParticles disturbed(const Case& c, unsigned seed) {
 } // namespace
 
 TEST_CASE("Fluid energy identity dEM/dt + dEC/dt - P_V - P_delta = 0 at every stage") {
+  const ViscousOperator op = GENERATE(ViscousOperator::morris, ViscousOperator::monaghan);
+  INFO("viscous operator " << viscous_operator_name(op));
   for (const bool renormalised : {true, false}) {
-    const Case c = ledger_case(renormalised);
+    Case c = ledger_case(renormalised);
+    c.scheme.viscous_operator = op;
     Simulation sim(c, disturbed(c, 3));
     long positive_delta = 0;
     const long steps = 20;
@@ -65,7 +68,9 @@ TEST_CASE("Fluid energy identity dEM/dt + dEC/dt - P_V - P_delta = 0 at every st
 }
 
 TEST_CASE("P_V <= 0 and, for the plain delta-term, P_delta <= 0 at every stage") {
-  const Case c = ledger_case(false);
+  const ViscousOperator op = GENERATE(ViscousOperator::morris, ViscousOperator::monaghan);
+  Case c = ledger_case(false);
+  c.scheme.viscous_operator = op;
   Simulation sim(c, disturbed(c, 8));
   std::vector<double> dydt;
   for (int s = 0; s < 12; ++s) {

@@ -63,6 +63,21 @@ TEST_CASE("Each pair term is exactly (anti)symmetric under exchange of i and j")
     CHECK(delta_weight(F) == Approx(2.0 * r_ji.dot(grad_ij) / r2));
     CHECK(delta_weight(F) >= 0.0);
     CHECK(divergence_term(uj - ui, grad_ij) == divergence_term(ui - uj, grad_ji));
+    // Each operator's pair vector is antisymmetric (momentum kept) and dissipates: its
+    // power on the pair, -(u_j - u_i) . f_ij, is >= 0 lost (ledger.hpp). Morris's is
+    // 2 (u_i - u_j) r_ij . grad W / r^2 as Morris, Fox & Zhu (1997) print it.
+    for (const ViscousOperatorName& op : viscous_operators()) {
+      INFO("viscous operator " << op.name);
+      const Vec f_ij = viscous_pair(op.value, 8.0, uj - ui, r_ij, r2, F, 1.0);
+      const Vec f_ji = viscous_pair(op.value, 8.0, ui - uj, r_ji, r2, F, 1.0);
+      CHECK((f_ij + f_ji).norm() <= 1e-15 * f_ij.norm());
+      CHECK((uj - ui).dot(f_ij) >= 0.0);
+    }
+    const Vec morris = viscous_pair(ViscousOperator::morris, 8.0, uj - ui, r_ij, r2, F, 1.0);
+    CHECK((morris - 2.0 * r_ij.dot(grad_ij) / r2 * (ui - uj)).norm() <= 1e-12 * morris.norm());
+    const Vec monaghan = viscous_pair(ViscousOperator::monaghan, 8.0, uj - ui, r_ij, r2, F, 1.0);
+    CHECK((monaghan - viscous_pi(8.0, uj - ui, r_ij, r2) * grad_ij).norm() <=
+          1e-12 * monaghan.norm());
   }
 }
 
@@ -148,8 +163,10 @@ TEST_CASE("The renormalised gradient of a linear field is exact, boundary partic
 // with the pair terms above: the density gradient (with the shifting sum) and eq. (1).
 TEST_CASE("The pair loops in lanes give the sums over every pair, one pair at a time") {
   const Shifting shifting = GENERATE(Shifting::none, Shifting::delta_plus);
+  const ViscousOperator op = GENERATE(ViscousOperator::morris, ViscousOperator::monaghan);
   Case c = periodic_box(1.0 / 24);
   c.scheme.shifting = shifting;
+  c.scheme.viscous_operator = op;
   Simulation sim(c, random_state(c, 9));
   std::vector<double> dydt;
   sim.derivative(dydt);
@@ -186,7 +203,8 @@ TEST_CASE("The pair loops in lanes give the sums over every pair, one pair at a 
       diffusion += delta_psi(y.rho[i], y.rho[j], grad_i, grad_j, r_ij) *
                    delta_weight(W.gradient_factor(r)) * Vj;
       pressure += (f.pressure[i] + f.pressure[j]) * Vj * gradW;
-      viscous += viscous_pi(SchemeParameters::viscous_K, u_ji, r_ij, r2) * Vj * gradW;
+      viscous +=
+          viscous_pair(op, SchemeParameters::viscous_K, u_ji, r_ij, r2, W.gradient_factor(r), Vj);
     }
     const Vec gradient = renormalise(moment, raw);
     const Vec du = (-pressure + s.mu * viscous) / y.rho[i];

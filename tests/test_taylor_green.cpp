@@ -21,9 +21,12 @@ using namespace dsph;
 
 namespace {
 
-Case taylor_green(int n, double h_over_dx, Shifting shifting) {
+// The paper's scheme is shifting none with eq. (2)'s viscous operator (monaghan).
+Case taylor_green(int n, double h_over_dx, Shifting shifting,
+                  ViscousOperator op = Case::Scheme{}.viscous_operator) {
   Case c = test::taylor_green_box(n, h_over_dx);
   c.scheme.shifting = shifting;
+  c.scheme.viscous_operator = op;
   return c;
 }
 
@@ -76,8 +79,9 @@ TEST_CASE("Taylor-Green decay rate with the defaults (h/dx = 2, delta_plus): wit
 TEST_CASE("Taylor-Green decay rate with the paper's scheme at h/dx = 3: within 5 % of "
           "16 pi^2 nu, and closer as dx halves") {
   const double analytic = 16.0 * M_PI * M_PI * 0.01;
-  const double fine = decay_rate(taylor_green(100, 3.0, Shifting::none));
-  const double coarse = decay_rate(taylor_green(50, 3.0, Shifting::none));
+  const double fine = decay_rate(taylor_green(100, 3.0, Shifting::none, ViscousOperator::monaghan));
+  const double coarse =
+      decay_rate(taylor_green(50, 3.0, Shifting::none, ViscousOperator::monaghan));
   const double fine_error = std::abs(fine / analytic - 1.0);
   const double coarse_error = std::abs(coarse / analytic - 1.0);
   INFO("decay rate " << fine << " at dx = 1/100, " << coarse << " at 1/50; analytic " << analytic);
@@ -94,7 +98,7 @@ TEST_CASE("Taylor-Green decay rate with the paper's scheme at h/dx = 3: within 5
 TEST_CASE("Taylor-Green with the paper's scheme at h/dx = 2, dx = 1/100: the decay-rate error "
           "as measured") {
   const double analytic = 16.0 * M_PI * M_PI * 0.01;
-  const double rate = decay_rate(taylor_green(100, 2.0, Shifting::none));
+  const double rate = decay_rate(taylor_green(100, 2.0, Shifting::none, ViscousOperator::monaghan));
   const double error = rate / analytic - 1.0;
   WARN("Taylor-Green decay-rate error at h/dx = 2, dx = 1/100: " << 100 * error << " %");
   CHECK(error > 0.0);

@@ -18,7 +18,8 @@ struct StokesPlate {
   double U = 1.0, nu = 0.01, H = 1.0, t_ramp = 0.1;
 };
 
-Case plate_case(const StokesPlate& s, double dx, double h_over_dx, ViscousExtension e) {
+Case plate_case(const StokesPlate& s, double dx, double h_over_dx, ViscousExtension e,
+                ViscousOperator op) {
   Case c;
   c.domain = Domain{{0.0, 0.0}, {0.5, s.H}, {true, false}};
   c.resolution.dx = dx;
@@ -30,6 +31,7 @@ Case plate_case(const StokesPlate& s, double dx, double h_over_dx, ViscousExtens
   c.reference.U = s.U;
   c.reference.L = 1.0;
   c.scheme.viscous_extension = e;
+  c.scheme.viscous_operator = op;
   return c;
 }
 
@@ -65,8 +67,9 @@ struct ShearReading {
 // acoustic period across the channel, H / c0 = 0.1 s, of the time (the ramp's start sends
 // sound across the channel, which the force sum reads as +-1.5 % at an instant).
 std::vector<ShearReading> plate_shear(const StokesPlate& s, double dx, double h_over_dx,
-                                      ViscousExtension e, const std::vector<double>& times) {
-  const Case c = plate_case(s, dx, h_over_dx, e);
+                                      ViscousExtension e, const std::vector<double>& times,
+                                      ViscousOperator op = Case::Scheme{}.viscous_operator) {
+  const Case c = plate_case(s, dx, h_over_dx, e, op);
   const geometry::Scene scene = geometry::build_scene(c);
   std::vector<Solid> solids = geometry::make_solids(c, scene);
   REQUIRE(solids.size() == 1);
@@ -99,20 +102,25 @@ std::vector<ShearReading> plate_shear(const StokesPlate& s, double dx, double h_
 } // namespace
 
 // Measured (SPH over exact at t = 1, 2, 4 s, each a mean over t +- 0.1 s): the defaults
-// (h/dx = 2, noslip_mirror) at dx = 0.01 0.988, 0.983, 0.983; at dx = 0.02 noslip_mirror
-// 0.988, 0.987, 0.986, u0m and normal_kept 0.980, 0.984, 0.988. The layer is 18-36 dx
-// thick, so u0m's slip of 0.6 dx (the Couette test below) costs only 1-2 %; what is left
-// with noslip_mirror is the lattice's (the viscous operator's stress at h/dx = 2 is 0.974
-// of mu gamma, so the layer's friction sqrt(0.974) = 0.987 of Stokes').
+// (h/dx = 2, eq. (2)'s operator, noslip_mirror) at dx = 0.01 0.988, 0.983, 0.983; at
+// dx = 0.02 noslip_mirror 0.988, 0.987, 0.986, u0m and normal_kept 0.980, 0.984, 0.988.
+// The layer is 18-36 dx thick, so u0m's slip of 0.6 dx (the Couette test below) costs only
+// 1-2 %; what is left with noslip_mirror is the lattice's (the operator's stress at
+// h/dx = 2 is 0.974 of mu gamma after shifting, so the layer's friction sqrt(0.974) = 0.987
+// of Stokes'). With Morris's operator (viscous_operator.hpp) at dx = 0.01: 1.0014, 1.0002,
+// 0.9969.
 TEST_CASE("Stokes' first problem: the walls' friction within 2 % of mu int U'(s) / sqrt(pi nu "
-          "(t - s)) ds with the defaults") {
+          "(t - s)) ds with the defaults, 1 % with Morris's operator") {
   const StokesPlate s;
   const std::vector<double> times = {1.0, 2.0, 4.0};
-  const std::vector<ShearReading> r =
-      plate_shear(s, 0.01, 2.0, Case{}.scheme.viscous_extension, times);
-  for (const ShearReading& q : r) {
+  const ViscousExtension e = Case{}.scheme.viscous_extension;
+  for (const ShearReading& q : plate_shear(s, 0.01, 2.0, e, times)) {
     INFO("t = " << q.t << ": SPH " << q.sph << ", Stokes " << q.exact);
     CHECK(std::abs(q.sph / q.exact - 1.0) < 0.02);
+  }
+  for (const ShearReading& q : plate_shear(s, 0.01, 2.0, e, times, ViscousOperator::morris)) {
+    INFO("Morris's operator, t = " << q.t << ": SPH " << q.sph << ", Stokes " << q.exact);
+    CHECK(std::abs(q.sph / q.exact - 1.0) < 0.01);
   }
   for (const auto& named : viscous_extensions()) {
     const std::vector<ShearReading> coarse = plate_shear(s, 0.02, 2.0, named.value, times);
@@ -141,12 +149,13 @@ struct CouetteReading {
   double u_floor = 0.0, u_roof = 0.0; // the fit's u at y = 0 and y = H over U
 };
 
-CouetteReading couette(const Couette& s, double dx, double h_over_dx, ViscousExtension e) {
+CouetteReading couette(const Couette& s, double dx, double h_over_dx, ViscousExtension e,
+                       ViscousOperator op = Case::Scheme{}.viscous_operator) {
   StokesPlate plate;
   plate.U = s.U;
   plate.nu = s.nu;
   plate.H = s.H;
-  Case c = plate_case(plate, dx, h_over_dx, e);
+  Case c = plate_case(plate, dx, h_over_dx, e, op);
   c.domain.hi[0] = 1.0; // three kernel supports at dx = H/20
   const geometry::Scene scene = geometry::build_scene(c);
   std::vector<Solid> walls = geometry::make_solids(c, scene);
@@ -207,18 +216,22 @@ CouetteReading couette(const Couette& s, double dx, double h_over_dx, ViscousExt
 
 } // namespace
 
-// Measured (t = 12 s): the default noslip_mirror at h/dx = 2: no slip (u(0) = -8e-5 U,
-// u(H) = 1.0002 U, slope 1.0003), the walls' friction 0.977 and 0.971 of mu U / H (0.976,
-// 0.971 at H/dx = 40: not a resolution error); at h/dx = 3 0.9945 and 0.9944. The 2.6 %
-// at h/dx = 2 is the lattice's: the stress of the viscous operator on a square lattice,
-// (d + 2) mu gamma sum_j V_j x^2 y^2 W'(r) / r^3, is 0.959 of mu gamma at h/dx = 2 and
-// 0.991 at h/dx = 3 for the Wendland C2 kernel (the sum done by hand). u0m (u_g^V = u_B)
-// slips: u(0) = 0.028 U at H/dx = 20, 0.015 U at 40 (a slip length of 0.6 dx), the friction
-// 0.92 and 0.94; normal_kept reads the same as u0m here (no normal velocity).
-TEST_CASE("Couette flow: no slip at the walls with the defaults, and each wall's friction from "
-          "the force sums within 3 % of mu U / H at h/dx = 2, 1 % at h/dx = 3") {
+// Measured (t = 12 s), noslip_mirror: with the default, eq. (2)'s operator (monaghan), at
+// h/dx = 2 no slip (u(0) = -8e-5 U, u(H) = 1.0002 U, slope 1.0003) and the walls' friction
+// 0.977 and 0.971 of mu U / H (0.976, 0.971 at H/dx = 40: not a resolution error), at
+// h/dx = 3 0.9953 and 0.9936: its shear on a square lattice, (d + 2) mu gamma
+// sum_j V_j x^2 y^2 |W'(r)| / r^3, is 0.959 of mu gamma at h/dx = 2 and 0.991 at 3 for the
+// Wendland C2 kernel. With Morris's operator, whose lattice sum mu gamma sum_j V_j y^2
+// |W'(r)| / r is 0.9992 and 0.99991 (viscous_operator.hpp): 0.9987 and 0.9994 at h/dx = 2
+// (u(0) = -5e-5 U, slope 1.0001), 0.9997 and 1.0001 at 3. u0m (u_g^V = u_B) slips: u(0) =
+// 0.028 U at H/dx = 20, 0.015 U at 40 (a slip length of 0.6 dx), the friction 0.92 and
+// 0.94 (monaghan); normal_kept reads as u0m here.
+TEST_CASE("Couette flow: no slip at the walls, and each wall's friction from the force sums "
+          "within 1 % of mu U / H at h/dx = 2 with Morris's operator, 3 % with the default, "
+          "1 % at h/dx = 3") {
   const Couette s;
-  const CouetteReading d = couette(s, s.H / 20, 2.0, Case{}.scheme.viscous_extension);
+  const ViscousExtension e = Case{}.scheme.viscous_extension;
+  const CouetteReading d = couette(s, s.H / 20, 2.0, e);
   INFO("h/dx = 2: floor " << d.floor << ", roof " << d.roof << ", slope " << d.slope << ", u(0) "
                           << d.u_floor << ", u(H) " << d.u_roof);
   CHECK(std::abs(d.u_floor) < 0.002);
@@ -226,12 +239,16 @@ TEST_CASE("Couette flow: no slip at the walls with the defaults, and each wall's
   CHECK(std::abs(d.slope - 1.0) < 0.002);
   CHECK(std::abs(d.floor - 1.0) < 0.03);
   CHECK(std::abs(d.roof - 1.0) < 0.03);
-  const CouetteReading wide = couette(s, s.H / 20, 3.0, Case{}.scheme.viscous_extension);
+  const CouetteReading wide = couette(s, s.H / 20, 3.0, e);
   INFO("h/dx = 3: floor " << wide.floor << ", roof " << wide.roof);
   CHECK(std::abs(wide.floor - 1.0) < 0.01);
   CHECK(std::abs(wide.roof - 1.0) < 0.01);
-  const CouetteReading paper = couette(s, s.H / 20, 2.0, ViscousExtension::u0m);
-  WARN("Couette at H/dx = 20, h/dx = 2, u0m: u(0) " << paper.u_floor << " U, friction "
-                                                    << paper.floor << " and " << paper.roof
-                                                    << " of mu U / H");
+  const CouetteReading morris = couette(s, s.H / 20, 2.0, e, ViscousOperator::morris);
+  INFO("h/dx = 2, Morris's operator: floor " << morris.floor << ", roof " << morris.roof
+                                             << ", slope " << morris.slope << ", u(0) "
+                                             << morris.u_floor);
+  CHECK(std::abs(morris.u_floor) < 0.002);
+  CHECK(std::abs(morris.slope - 1.0) < 0.002);
+  CHECK(std::abs(morris.floor - 1.0) < 0.01);
+  CHECK(std::abs(morris.roof - 1.0) < 0.01);
 }

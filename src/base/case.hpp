@@ -11,6 +11,7 @@
 #include "dimension.hpp"
 #include "domain.hpp"
 #include "fluid/shifting.hpp"
+#include "fluid/viscous_operator.hpp"
 #include "open_sides/open_boundary.hpp"
 #include "vtu_compression.hpp"
 
@@ -54,6 +55,7 @@ struct Case {
     double delta = 0.1;
     double cfl = 1.0; // acoustic Courant number on h / c0
     bool delta_renormalised = true;
+    ViscousOperator viscous_operator = ViscousOperator::monaghan;         // the paper's
     ViscousExtension viscous_extension = ViscousExtension::noslip_mirror; // u0m: the paper's
     Shifting shifting = Shifting::delta_plus;                     // none: the paper's scheme
     CornerContinuity corner_continuity = CornerContinuity::body;  // mirror: the paper's

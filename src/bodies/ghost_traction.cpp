@@ -33,9 +33,9 @@ std::vector<Vec> ghost_viscous_forces(const SchemeParameters& scheme,
       if (!(r_ij.dot(sight) > sight_planes[j]))
         return;
       const Vec u_ji = uV_j - Vec(y.u[0][i], y.u[1][i]);
-      const double pi_ij = viscous_pi(K, u_ji, r_ij, r2);
-      const Vec gradW = kernel.gradient_factor(std::sqrt(r2)) * r_ij;
-      f -= V[i] * scheme.mu * ((pi_ij * ghosts.volume[j]) * gradW);
+      const double F = kernel.gradient_factor(std::sqrt(r2));
+      f -= V[i] * scheme.mu *
+           viscous_pair(scheme.viscous_operator, K, u_ji, r_ij, r2, F, ghosts.volume[j]);
     });
     force[j] = f;
   }

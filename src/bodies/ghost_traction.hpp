@@ -1,6 +1,7 @@
 // The viscous traction the fluid puts on a solid's surface, as the scheme applies it:
 // eq. (12)'s viscous force of the fluid on each ghost of the solid,
-//   f_j = -mu sum_i V_i V_j pi_ij grad_i W_ij   (the pair term of eq. 2 with u_j^V),
+//   f_j = -mu sum_i V_i V_j pi_ij grad_i W_ij   (the pair term of eq. 2 with u_j^V, or
+//   Morris's, viscous_operator.hpp),
 // over the fluid particles that see ghost j (the sight rule of the right-hand side),
 // spread along the surface onto stations (a body's nodes, points along a wall) and
 // divided by the length each stands for. Its sum over the stations times their lengths

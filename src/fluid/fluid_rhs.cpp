@@ -38,7 +38,7 @@ enum SolidSlot {
 struct ParticleSums {
   double divergence = 0.0;  // sum_j (u_j - u_i) . grad W V_j
   double diffusion = 0.0;   // D_i, eq. (2)
-  double dissipation = 0.0; // sum_j V_j pi_ij (u_j - u_i) . grad W, fluid j only
+  double dissipation = 0.0; // sum_j V_j (viscous pair) . (u_j - u_i), fluid j only
   Vec pressure_force = Vec::Zero();
   Vec viscous_force = Vec::Zero();
 };
@@ -54,8 +54,9 @@ struct FluidPairInputs {
 // time (lanes.hpp): each lane sums every lane_width-th neighbour, the lanes are added in
 // a fixed order at the end. The last block's unused lanes carry a neighbour of zero
 // volume at r = h, which adds zeros. Without the renormalised gradient (Renormalised
-// false) psi_ji is the plain density difference.
-template <bool Renormalised>
+// false) psi_ji is the plain density difference; Morris picks the viscous operator
+// (viscous_operator.hpp).
+template <bool Renormalised, bool Morris>
 [[gnu::always_inline]] inline ParticleSums
 fluid_pair_sums(const FluidPairInputs& in, std::int32_t i, const NeighbourList& nb) {
   const WendlandC2 kernel = in.kernel;
@@ -81,11 +82,18 @@ fluid_pair_sums(const FluidPairInputs& in, std::int32_t i, const NeighbourList& 
     const Lanes pV = (p_i + pj) * Vj;
     pfx += pV * gWx;
     pfy += pV * gWy;
-    const Lanes pi_ij = viscous_pi(K, u_jix, u_jiy, ex, ey, r2);
-    const Lanes piV = pi_ij * Vj;
-    vfx += piV * gWx;
-    vfy += piV * gWy;
-    dissipation += pi_ij * u_dot_grad * Vj;
+    if constexpr (Morris) {
+      const Lanes wV = morris_weight(F) * Vj;
+      vfx += wV * u_jix;
+      vfy += wV * u_jiy;
+      dissipation += wV * (u_jix * u_jix + u_jiy * u_jiy);
+    } else {
+      const Lanes pi_ij = viscous_pi(K, u_jix, u_jiy, ex, ey, r2);
+      const Lanes piV = pi_ij * Vj;
+      vfx += piV * gWx;
+      vfy += piV * gWy;
+      dissipation += pi_ij * u_dot_grad * Vj;
+    }
   }
   return ParticleSums{lanes_sum(divergence), lanes_sum(diffusion), lanes_sum(dissipation),
                       Vec(lanes_sum(pfx), lanes_sum(pfy)), Vec(lanes_sum(vfx), lanes_sum(vfy))};
@@ -113,6 +121,8 @@ std::vector<double> fluid_rhs_partials(const SchemeParameters& scheme, const Nei
   const double* grad_x = fields.density_gradient[0].data();
   const double* grad_y = fields.density_gradient[1].data();
   const double K = SchemeParameters::viscous_K;
+  const ViscousOperator viscous_operator = scheme.viscous_operator;
+  const bool morris = viscous_operator == ViscousOperator::morris;
   const double mu = scheme.mu;
   const double delta_coefficient = scheme.delta * scheme.kernel.h() * scheme.eos.c0;
   const bool renormalised = scheme.delta_renormalised;
@@ -133,8 +143,11 @@ std::vector<double> fluid_rhs_partials(const SchemeParameters& scheme, const Nei
         const Vec grad_i = renormalised ? Vec(grad_x[i], grad_y[i]) : Vec::Zero();
         Vec shift = shifting ? Vec(shift_x[i], shift_y[i]) : Vec::Zero();
         ParticleSums sum = in_chosen_instruction_set([&]() __attribute__((always_inline)) {
-          return renormalised ? fluid_pair_sums<true>(pair_inputs, i, fluid)
-                              : fluid_pair_sums<false>(pair_inputs, i, fluid);
+          if (morris)
+            return renormalised ? fluid_pair_sums<true, true>(pair_inputs, i, fluid)
+                                : fluid_pair_sums<false, true>(pair_inputs, i, fluid);
+          return renormalised ? fluid_pair_sums<true, false>(pair_inputs, i, fluid)
+                              : fluid_pair_sums<false, false>(pair_inputs, i, fluid);
         });
         // Ghost neighbours: u_g^C in continuity, p_g in the pressure term, u_g^V in the
         // viscous term (section II-A). A ghost carries no density gradient of its own, so
@@ -161,8 +174,7 @@ std::vector<double> fluid_rhs_partials(const SchemeParameters& scheme, const Nei
               delta_psi(rho_i, ghosts.density[j], grad_i, grad_i, r_ij) * delta_weight(F) * Vj;
           const Vec pressure = ((p_i + pj) * Vj) * gradW;
           sum.pressure_force += pressure;
-          const double pi_ij = viscous_pi(K, uV_ji, r_ij, r2);
-          const Vec viscous = (pi_ij * Vj) * gradW;
+          const Vec viscous = viscous_pair(viscous_operator, K, uV_ji, r_ij, r2, F, Vj);
           sum.viscous_force += viscous;
           double* solid = power + kFluidSlots + kSolidSlots * ghosts.solid[j];
           solid[kPsP] -= V_i * pressure.dot(ui);           // eq. (16)

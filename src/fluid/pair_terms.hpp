@@ -4,6 +4,7 @@
 #pragma once
 
 #include "base/dimension.hpp"
+#include "viscous_operator.hpp"
 
 namespace dsph {
 
@@ -25,6 +26,22 @@ template <class T> T viscous_pi(double K, T u_jix, T u_jiy, T r_ijx, T r_ijy, T 
 }
 inline double viscous_pi(double K, const Vec& u_ji, const Vec& r_ij, double r2) {
   return viscous_pi(K, u_ji[0], u_ji[1], r_ij[0], r_ij[1], r2);
+}
+
+// Morris, Fox & Zhu (1997)'s viscous weight: 2 r_ij . grad_i W_ij / |r_ij|^2 = 2F <= 0, so
+// that the pair's viscous vector over V_j is -2F (u_j - u_i) (viscous_operator.hpp).
+template <class T> T morris_weight(T F) {
+  return -2.0 * F;
+}
+
+// The viscous term's vector of one pair, times V_j: the momentum equation's viscous sum
+// is mu times its sum over j. monaghan: pi_ij V_j grad_i W_ij (eq. 2); morris:
+// -2F V_j (u_j - u_i).
+inline Vec viscous_pair(ViscousOperator op, double K, const Vec& u_ji, const Vec& r_ij, double r2,
+                        double F, double Vj) {
+  if (op == ViscousOperator::morris)
+    return (morris_weight(F) * Vj) * u_ji;
+  return (viscous_pi(K, u_ji, r_ij, r2) * Vj) * (F * r_ij);
 }
 
 // psi_ji of eq. (2): (rho_j - rho_i) - 1/2 (<grad rho>_j + <grad rho>_i) . r_ji, written

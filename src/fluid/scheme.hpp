@@ -9,6 +9,7 @@
 #include "equation_of_state.hpp"
 #include "kernel.hpp"
 #include "shifting.hpp"
+#include "viscous_operator.hpp"
 
 namespace dsph {
 
@@ -21,6 +22,8 @@ struct SchemeParameters {
   LinearEquationOfState eos;
   double mu;    // dynamic viscosity rho0 * nu
   double delta; // delta-term coefficient
+  // The viscous term's pair operator (viscous_operator.hpp): monaghan is the paper's.
+  ViscousOperator viscous_operator;
   Vec gravity;
   // psi_ji of eq. (2) with the renormalised density gradients (true), or the plain
   // psi_ji = rho_j - rho_i (false), for which P_delta <= 0 holds exactly.

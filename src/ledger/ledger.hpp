@@ -8,7 +8,8 @@
 //  * Its pressure sum, symmetrised over (i, j), is -1/2 sum V_i V_j (p_i + p_j)
 //    (u_i - u_j).grad_i W_ij; its viscous sum, pi_ij being symmetric, is
 //    P_V = -mu/2 sum V_i V_j pi_ij (u_j - u_i).grad_i W_ij, and every term of P_V is
-//    -(mu/2) K |W'| [(u_j - u_i).r_ji]^2 / r^3 <= 0.
+//    -(mu/2) K |W'| [(u_j - u_i).r_ji]^2 / r^3 <= 0; with Morris's operator
+//    (viscous_operator.hpp) P_V = -mu/2 sum V_i V_j 2|F| |u_j - u_i|^2 <= 0.
 //  * E_C = sum m_i e(rho_i) with de/drho = p/rho^2, so dE_C/dt = sum m_i p_i/rho_i^2
 //    drho_i/dt. The divergence part of continuity gives +1/2 sum V_i V_j (p_i + p_j)
 //    (u_i - u_j).grad_i W_ij, which cancels the pressure sum above exactly.

@@ -33,10 +33,15 @@ expect_status("check names the pair loops' instruction set, DELTASPH_ISA's when 
 expect_status("an unknown DELTASPH_ISA exits 1 naming it and the sets" 1
               "DELTASPH_ISA=sse9: not an instruction set this build and CPU run; one of baseline"
               env DELTASPH_ISA=sse9 ${app} run ${tg} --out ${work}/isa)
-expect_status("check shows the scheme's shifting, delta_plus by default" 0 "scheme: shifting = delta_plus, corner_continuity = body, wall_transport = no_penetration, surface_cells = split, viscous_extension = noslip_mirror"
+expect_status("check shows the scheme's shifting, delta_plus by default" 0 "scheme: shifting = delta_plus, corner_continuity = body, wall_transport = no_penetration, surface_cells = split, viscous_operator = monaghan, viscous_extension = noslip_mirror"
               ${app} check ${tg})
-expect_status("check shows the paper's scheme where the case names it" 0 "scheme: shifting = none, corner_continuity = mirror, wall_transport = fluid, surface_cells = whole, viscous_extension = u0m"
+expect_status("check shows the paper's scheme where the case names it" 0 "scheme: shifting = none, corner_continuity = mirror, wall_transport = fluid, surface_cells = whole, viscous_operator = monaghan, viscous_extension = u0m"
               ${app} check ${tg} --set scheme.shifting=none --set scheme.corner_continuity=mirror --set scheme.wall_transport=fluid --set scheme.surface_cells=whole --set scheme.viscous_extension=u0m)
+expect_status("check shows Morris's viscous operator where the case names it" 0 "viscous_operator = morris,"
+              ${app} check ${tg} --set scheme.viscous_operator=morris)
+expect_status("an unknown viscous operator exits 1 with the known ones" 1
+              "scheme.viscous_operator.*unknown viscous operator 'brookshaw' [(]known: monaghan, morris[)]"
+              ${app} check ${tg} --set scheme.viscous_operator=brookshaw)
 expect_status("an unknown surface cells exits 1 with the known ones" 1
               "scheme.surface_cells.*unknown surface cells 'half' [(]known: split, whole[)]"
               ${app} check ${tg} --set scheme.surface_cells=half)

@@ -67,6 +67,8 @@ std::map<std::string, std::function<std::string()>> struct_defaults() {
       {"scheme.delta", [=] { return real(c.scheme.delta); }},
       {"scheme.cfl", [=] { return real(c.scheme.cfl); }},
       {"scheme.delta_renormalised", [=] { return boolean(c.scheme.delta_renormalised); }},
+      {"scheme.viscous_operator",
+       [=] { return text(name_of(viscous_operators(), c.scheme.viscous_operator)); }},
       {"scheme.viscous_extension",
        [=] { return text(name_of(viscous_extensions(), c.scheme.viscous_extension)); }},
       {"scheme.shifting", [=] { return text(name_of(shifting_laws(), c.scheme.shifting)); }},
